@@ -1,0 +1,48 @@
+# A thin pass-through to the project's commands. `make test` and `make match` work on a
+# fresh clone: they create .venv, install the package with its test extras, and install
+# SWI-Prolog with apt-get when `swipl` is missing.
+
+PYTHON ?= python3
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed
+SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+
+.PHONY: setup test match lint clean
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/pip install --quiet --upgrade pip
+	$(BIN)/pip install --quiet -e '.[test]'
+	touch $@
+
+swipl-installed:
+	@command -v swipl >/dev/null 2>&1 || { \
+	  echo "swipl not found: installing SWI-Prolog (swi-prolog-nox)"; \
+	  $(SUDO) apt-get update -q && $(SUDO) apt-get install -y -q swi-prolog-nox; }
+
+.PHONY: swipl-installed
+
+## setup: create .venv, install the package and SWI-Prolog
+setup: $(STAMP) swipl-installed
+
+## test: the whole test suite
+test: setup
+	$(BIN)/python -m pytest
+
+## match: until the match lands (issue 6), run the paper's Example 1 through the engine
+match: setup
+	@echo "No match is played yet: the world and the executive layer are not built."
+	@echo "Running the paper's Example 1 (asp/examples/percepts/example1.lp) through the engine:"
+	$(BIN)/bdi decide asp/examples/paper.lp --percept asp/examples/percepts/example1.lp
+
+## lint: ruff and mypy (installs the lint extras)
+lint: setup
+	$(BIN)/pip install --quiet -e '.[lint]'
+	$(BIN)/ruff check python sim tests
+	$(BIN)/mypy
+
+## clean: remove the virtual environment and caches
+clean:
+	rm -rf $(VENV) .pytest_cache .ruff_cache .mypy_cache .hypothesis
+	find . -name __pycache__ -type d -prune -exec rm -rf {} +
