@@ -1,0 +1,348 @@
+"""The multi-shot deliberation engine: one clingo Control per agent, grounded once.
+
+Every cycle (section 4.4 of the paper) only assigns externals and solves:
+
+1. *update perceived elements*: the sensed atoms that changed since the last cycle, and the
+   running plan, are assigned as externals (nothing is grounded again);
+2.-5. one solve: the stable model holds the applicable reactive rules, the justified desires
+   (Def. 4), the applicable intentions (Def. 6) and the selected plan;
+6. *send and set the running plan*: a selected plan equal to the running one is not resent;
+   when nothing is selected the running plan stays as it is.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+
+import clingo
+
+from .compiler import CompiledAgent
+from .errors import BdiError, Diagnostic, error, parse_clingo_message, warning
+from .language import INTERNAL_PREFIX, RUNNING
+
+Symbol = clingo.Symbol
+
+
+# --------------------------------------------------------------------------- results
+
+
+@dataclass(frozen=True)
+class Justified:
+    """A justified desire [desire, importance] (Def. 4)."""
+
+    desire: Symbol
+    importance: int
+
+
+@dataclass(frozen=True)
+class Applicable:
+    """An applicable intention (plan, importance) and the rule it comes from (Def. 6)."""
+
+    plan: Symbol
+    importance: int
+    rule: int
+
+
+@dataclass(frozen=True)
+class Reaction:
+    """An applicable reactive rule and its plan."""
+
+    plan: Symbol
+    rule: int
+
+
+@dataclass(frozen=True)
+class Selected:
+    """The selected plan: from a reactive rule (importance None) or an intention rule."""
+
+    plan: Symbol
+    importance: int | None
+    rule: int
+
+    @property
+    def kind(self) -> str:
+        return "reaction" if self.importance is None else "intention"
+
+
+@dataclass(frozen=True)
+class Violation:
+    """A violated admissible-perception constraint and the bindings of its variables."""
+
+    constraint: int
+    bindings: tuple[Symbol, ...]
+
+
+@dataclass(frozen=True)
+class Deliberation:
+    """What steps 2 to 5 of one cycle computed from a percept and a running plan."""
+
+    justified: tuple[Justified, ...]
+    applicable: tuple[Applicable, ...]
+    reactions: tuple[Reaction, ...]
+    selected: Selected | None
+    violations: tuple[Violation, ...] = ()
+    #: the actual beliefs (Def. 2), sorted; only when asked for (they cost time to read)
+    beliefs: tuple[Symbol, ...] | None = None
+
+    @property
+    def reaction(self) -> Reaction | None:
+        """The reactive rule that fired, if the selection came from one."""
+        if self.selected is None or self.selected.importance is not None:
+            return None
+        return Reaction(self.selected.plan, self.selected.rule)
+
+
+@dataclass(frozen=True)
+class Cycle:
+    """One whole deliberative cycle: the deliberation, and what step 6 did with its plan."""
+
+    number: int
+    deliberation: Deliberation
+    running: Symbol | None  # the running plan after the cycle
+    sent: bool  # the selected plan went to the executive layer
+
+
+# --------------------------------------------------------------------------- bad percepts
+
+
+class PerceptError(Exception):
+    """A percept the agent cannot take (the cycle is not run)."""
+
+
+class UnknownAtoms(PerceptError):
+    """Atoms outside every sensed domain the agent declares with #external."""
+
+    def __init__(self, atoms: list[Symbol]) -> None:
+        self.atoms = atoms
+        super().__init__("not sensed atoms of this agent: " + ", ".join(map(str, atoms)))
+
+
+class UnknownPlan(PerceptError):
+    """A running plan that none of the agent's rules can propose."""
+
+    def __init__(self, plan: Symbol) -> None:
+        self.plan = plan
+        super().__init__(f"{plan} is not a plan of this agent")
+
+
+class Inadmissible(PerceptError):
+    """A percept that violates admissible-perception constraints."""
+
+    def __init__(self, violations: tuple[Violation, ...], deliberation: Deliberation) -> None:
+        self.violations = violations
+        self.deliberation = deliberation
+        super().__init__(f"percept violates {len(violations)} admissible-perception constraint(s)")
+
+
+class NoStableModel(PerceptError):
+    """The belief base has no stable model for this percept (only unstratified ones can)."""
+
+
+# --------------------------------------------------------------------------- reading models
+
+_RESULT_NAMES = {"justified", "applicable", "reaction", "selected", "inadmissible"}
+
+
+def read_model(symbols: Iterable[Symbol], beliefs: tuple[Symbol, ...] | None = None,
+               ) -> Deliberation:
+    """Turn the shown atoms of a model (show.lp) into a Deliberation, sorted as documented."""
+    justified: list[Justified] = []
+    applicable: list[Applicable] = []
+    reactions: list[Reaction] = []
+    violations: list[Violation] = []
+    selected: Selected | None = None
+    for sym in symbols:
+        name, args = sym.name, sym.arguments
+        if name == "applicable":
+            applicable.append(Applicable(args[0], args[1].number, args[2].number))
+        elif name == "justified":
+            justified.append(Justified(args[0], args[1].number))
+        elif name == "selected":
+            imp = args[1]
+            importance = imp.number if imp.type == clingo.SymbolType.Number else None
+            selected = Selected(args[0], importance, args[2].number)
+        elif name == "reaction":
+            reactions.append(Reaction(args[0], args[1].number))
+        elif name == "inadmissible":
+            violations.append(Violation(args[0].number, tuple(args[1].arguments)))
+    justified.sort(key=lambda j: (str(j.desire), j.importance))
+    applicable.sort(key=lambda a: (a.rule, a.plan, a.importance))
+    reactions.sort(key=lambda r: (r.rule, r.plan))
+    violations.sort(key=lambda v: (v.constraint, v.bindings))
+    return Deliberation(tuple(justified), tuple(applicable), tuple(reactions), selected,
+                        tuple(violations), beliefs)
+
+
+class _Messages:
+    """Collects clingo's messages while grounding, to report them at the user's locations."""
+
+    def __init__(self) -> None:
+        self.errors: list[Diagnostic] = []
+        self.warnings: list[Diagnostic] = []
+
+    def __call__(self, code: clingo.MessageCode, message: str) -> None:
+        msg = parse_clingo_message(message)
+        if msg.severity == "error" and msg.text.startswith("unsafe variables in"):
+            for where, note in msg.notes:
+                var = note.split("'")[1] if "'" in note else note
+                self.errors.append(error(
+                    "unsafe-variable",
+                    f"unsafe variable {var}: it must occur in a positive body literal "
+                    "(for an intention rule: in the guard or the desire)",
+                    where,
+                ))
+            if not msg.notes:
+                self.errors.append(error("unsafe-variable", msg.text, msg.location))
+        elif msg.severity == "error":
+            detail = f": {msg.detail}" if msg.detail else ""
+            self.errors.append(error("ground", msg.text + detail, msg.location))
+        elif code == clingo.MessageCode.AtomUndefined:
+            atom = msg.detail or msg.text
+            self.warnings.append(warning("undefined-atom",
+                                         f"{atom} does not occur in any rule head, fact or "
+                                         "#external declaration, so it never holds",
+                                         msg.location))
+        else:
+            detail = f": {msg.detail}" if msg.detail else ""
+            self.warnings.append(warning("ground", msg.text + detail, msg.location))
+
+
+def ground(agent: CompiledAgent, extra: str = "",
+           arguments: Iterable[str] = ()) -> tuple[clingo.Control, list[Diagnostic]]:
+    """A Control holding the agent, grounded; bad input raises BdiError at the user's location."""
+    messages = _Messages()
+    control = clingo.Control(list(arguments), logger=messages, message_limit=1000)
+    agent.load(control)
+    if extra:
+        control.add("base", [], extra)
+    try:
+        control.ground([("base", [])])
+    except RuntimeError:
+        raise BdiError(messages.errors or [error("ground", "grounding failed")]) from None
+    if messages.errors:
+        raise BdiError(messages.errors)
+    return control, messages.warnings
+
+
+def _solve(control: clingo.Control, with_beliefs: bool = False,
+           ) -> tuple[list[Symbol], tuple[Symbol, ...] | None] | None:
+    """The shown atoms of the (optimal) model, and its actual beliefs if asked for."""
+    found: list[tuple[list[Symbol], tuple[Symbol, ...] | None]] = []
+
+    def on_model(model: clingo.Model) -> None:
+        beliefs = None
+        if with_beliefs:
+            beliefs = tuple(sorted(
+                sym for sym in model.symbols(atoms=True)
+                if not sym.name.startswith(INTERNAL_PREFIX) and sym.name != RUNNING
+            ))
+        found.append((list(model.symbols(shown=True)), beliefs))
+
+    control.solve(on_model=on_model)
+    return found[-1] if found else None  # with optimisation, the last model is optimal
+
+
+# --------------------------------------------------------------------------- the engine
+
+
+@dataclass
+class Deliberator:
+    """The deliberative layer of one agent: ground once, then solve every cycle.
+
+    ``deliberate`` runs steps 1 to 5 for a given percept and running plan; ``cycle`` runs the
+    whole cycle, keeping the running plan from one cycle to the next (step 6).
+    """
+
+    agent: CompiledAgent
+    running: Symbol | None = None
+    cycles: int = 0
+    warnings: list[Diagnostic] = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        self.control, self.warnings = ground(self.agent)
+        atoms = self.control.symbolic_atoms
+        #: sensed atom -> its program literal (the domains of the #external declarations)
+        self.sensed: dict[Symbol, int] = {}
+        for name, arity in sorted(self.agent.program.sensed_signatures):
+            for atom in atoms.by_signature(name, arity):
+                if atom.is_external:
+                    self.sensed[atom.symbol] = atom.literal
+        #: plan -> literal of running(plan): every plan instance the rules can propose
+        self.plans: dict[Symbol, int] = {
+            atom.symbol.arguments[0]: atom.literal
+            for atom in atoms.by_signature("running", 1)
+            if atom.is_external
+        }
+        self.control.assign_external(clingo.Function("_report_inadmissible"), True)
+        self._true: set[int] = set()
+        self._running_literal: int | None = None
+
+    # -- step 1
+    def update_percept(self, percept: Iterable[Symbol], running: Symbol | None) -> None:
+        """Assign the externals that changed: sensed atoms, then the running plan."""
+        literals: set[int] = set()
+        unknown: list[Symbol] = []
+        for atom in percept:
+            literal = self.sensed.get(atom)
+            if literal is None:
+                unknown.append(atom)
+            else:
+                literals.add(literal)
+        if unknown:
+            raise UnknownAtoms(sorted(set(unknown)))
+        running_literal = None
+        if running is not None:
+            running_literal = self.plans.get(running)
+            if running_literal is None:
+                raise UnknownPlan(running)
+        assign = self.control.assign_external
+        for literal in self._true - literals:
+            assign(literal, False)
+        for literal in literals - self._true:
+            assign(literal, True)
+        self._true = literals
+        if running_literal != self._running_literal:
+            if self._running_literal is not None:
+                assign(self._running_literal, False)
+            if running_literal is not None:
+                assign(running_literal, True)
+            self._running_literal = running_literal
+
+    # -- steps 2 to 5
+    def deliberate(self, percept: Iterable[Symbol], running: Symbol | None,
+                   with_beliefs: bool = False) -> Deliberation:
+        """Reactive check, justified desires, applicable intentions and selection."""
+        self.update_percept(percept, running)
+        result = _solve(self.control, with_beliefs)
+        if result is None:
+            raise NoStableModel("the belief base has no stable model for this percept")
+        deliberation = read_model(*result)
+        if deliberation.violations:
+            raise Inadmissible(deliberation.violations, deliberation)
+        return deliberation
+
+    # -- the whole cycle
+    def cycle(self, percept: Iterable[Symbol]) -> Cycle:
+        """Steps 1 to 6: deliberate, then send the selected plan unless it is already running."""
+        deliberation = self.deliberate(percept, self.running)
+        self.cycles += 1
+        selected = deliberation.selected
+        sent = selected is not None and selected.plan != self.running
+        if sent and selected is not None:
+            self.running = selected.plan
+        return Cycle(self.cycles, deliberation, self.running, sent)
+
+
+def deliberate_fresh(agent: CompiledAgent, percept: Iterable[Symbol],
+                     running: Symbol | None, with_beliefs: bool = False) -> Deliberation:
+    """Steps 2 to 5 on a Control grounded for this percept alone (the reference for multi-shot)."""
+    facts = [f"{atom}." for atom in percept]
+    if running is not None:
+        facts.append(f"running({running}).")
+    facts.append("_report_inadmissible.")
+    control, _ = ground(agent, "\n".join(facts))
+    result = _solve(control, with_beliefs)
+    if result is None:
+        raise NoStableModel("the belief base has no stable model for this percept")
+    return read_model(*result)

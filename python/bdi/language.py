@@ -1,0 +1,684 @@
+"""The rule language: an agent's ``.lp`` files read with clingo's parser and sorted by role.
+
+An agent (specs/language.md) is plain clingo syntax. Each statement plays one role of the paper:
+
+* ``#external a(X) : dom(X).``      sensed information (phi), with its finite domain
+* ``a(b).``                         strict information (pi)
+* ``h :- body.``                    inference rule (delta)
+* ``:- body.``                      admissible-perception constraint
+* ``desire(D, Imp) :- Just.``       desire rule (D, Just, Imp)            -- Def. 3
+* ``intention(K, Plan) :- Guard.``  intention rule K <- b [cp] | {Plan}   -- Def. 5
+* ``reaction(Plan) :- Guard.``      reactive intention rule (empty K)
+
+This module only reads and classifies; it never raises for a rule-base problem but records a
+:class:`~bdi.errors.Diagnostic`, so that ``bdi check`` can report every finding at once while
+the compiler refuses a rule base with any error.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass, field
+
+import clingo
+from clingo import ast
+
+from .errors import BdiError, Diagnostic, Location, error, parse_clingo_message, warning
+from .sources import check_sources
+
+Signature = tuple[str, int]
+
+#: Predicates of the agent language with a fixed meaning (reserved by name, any arity).
+DESIRE, INTENTION, REACTION, RUNNING = "desire", "intention", "reaction", "running"
+RESERVED = (DESIRE, INTENTION, REACTION, RUNNING)
+#: Names the compiled encoding uses; user programs may not start a predicate with it.
+INTERNAL_PREFIX = "_"
+
+
+def location_of(node: ast.AST) -> Location:
+    begin = node.location.begin
+    return Location(begin.filename, begin.line, begin.column)
+
+
+# --------------------------------------------------------------------------- rule records
+
+
+@dataclass(frozen=True)
+class SensedDeclaration:
+    """``#external p(X) : cond.``: p is sensed; its atoms are false unless perceived."""
+
+    node: ast.AST
+    signatures: tuple[Signature, ...]
+    location: Location
+
+
+@dataclass(frozen=True)
+class BeliefRule:
+    """A strict fact (empty body) or an inference rule of the belief base."""
+
+    node: ast.AST
+    heads: tuple[Signature, ...]
+    location: Location
+
+    @property
+    def strict(self) -> bool:
+        return len(self.node.body) == 0
+
+
+@dataclass(frozen=True)
+class Constraint:
+    """``:- body.``: percepts under which body holds are not admissible."""
+
+    index: int  # 1-based, in rule order
+    node: ast.AST
+    location: Location
+
+
+@dataclass(frozen=True)
+class DesireRule:
+    """``desire(D, Imp) :- Just.`` -- Def. 3."""
+
+    index: int  # 1-based among desire rules, in rule order
+    node: ast.AST
+    desire: ast.AST  # the term D
+    importance: int
+    location: Location
+
+
+@dataclass(frozen=True)
+class IntentionRule:
+    """``intention(K, Plan) :- Guard.`` (Def. 5); ``reaction(Plan) :- Guard.`` when goal is None."""
+
+    index: int  # 1-based among intention and reactive rules, in rule order
+    node: ast.AST
+    goal: ast.AST | None  # the desire K; None for a reactive rule
+    plan: ast.AST
+    running: ast.AST | None  # the term C of the running-plan precondition running(C)
+    location: Location
+
+    @property
+    def reactive(self) -> bool:
+        return self.goal is None
+
+    @property
+    def kind(self) -> str:
+        return "reaction" if self.reactive else "intention"
+
+
+@dataclass
+class AgentProgram:
+    """An agent's rule base, classified by the roles of the paper, in rule order."""
+
+    files: tuple[str, ...]
+    sensed: list[SensedDeclaration] = field(default_factory=list)
+    beliefs: list[BeliefRule] = field(default_factory=list)
+    constraints: list[Constraint] = field(default_factory=list)
+    desires: list[DesireRule] = field(default_factory=list)
+    intentions: list[IntentionRule] = field(default_factory=list)
+    directives: list[ast.AST] = field(default_factory=list)  # #const, #defined
+    diagnostics: list[Diagnostic] = field(default_factory=list)
+
+    @property
+    def errors(self) -> list[Diagnostic]:
+        return [d for d in self.diagnostics if d.severity.value == "error"]
+
+    @property
+    def sensed_signatures(self) -> set[Signature]:
+        return {sig for decl in self.sensed for sig in decl.signatures}
+
+    def rule(self, index: int) -> IntentionRule:
+        return self.intentions[index - 1]
+
+    def raise_errors(self) -> None:
+        if self.errors:
+            raise BdiError(self.errors)
+
+
+# --------------------------------------------------------------------------- AST helpers
+
+
+def term_signatures(term: ast.AST) -> list[Signature] | None:
+    """Signatures of an atom's term (several for a pool); None if the term is not an atom."""
+    t = term.ast_type
+    if t == ast.ASTType.Pool:
+        sigs: list[Signature] = []
+        for alt in term.arguments:
+            sub = term_signatures(alt)
+            if sub is None:
+                return None
+            sigs.extend(sub)
+        return sigs
+    if t == ast.ASTType.Function and term.name:
+        return [(term.name, len(term.arguments))]
+    if t == ast.ASTType.SymbolicTerm and term.symbol.type == clingo.SymbolType.Function \
+            and term.symbol.name:
+        return [(term.symbol.name, len(term.symbol.arguments))]
+    return None
+
+
+def is_classical_negation(term: ast.AST) -> bool:
+    minus = ast.UnaryOperator.Minus
+    if term.ast_type == ast.ASTType.UnaryOperation and term.operator_type == minus:
+        return True
+    return term.ast_type == ast.ASTType.SymbolicTerm and (
+        term.symbol.type == clingo.SymbolType.Function and term.symbol.negative
+    )
+
+
+@dataclass(frozen=True)
+class AtomUse:
+    """An occurrence of a predicate in a rule body."""
+
+    signature: Signature
+    positive: bool  # a plain positive literal
+    nested: bool  # inside an aggregate or the condition of a conditional literal
+    node: ast.AST  # the SymbolicAtom's term
+    location: Location
+
+
+def body_atoms(body: Sequence[ast.AST]) -> Iterator[AtomUse]:
+    """Every atom occurring in a body, with its polarity and whether it is nested."""
+
+    def literal(lit: ast.AST, nested: bool) -> Iterator[AtomUse]:
+        atom = lit.atom
+        positive = lit.sign == ast.Sign.NoSign and not nested
+        if atom.ast_type == ast.ASTType.SymbolicAtom:
+            sigs = term_signatures(atom.symbol)
+            if sigs is None and is_classical_negation(atom.symbol):
+                inner = atom.symbol.argument if hasattr(atom.symbol, "argument") else None
+                sigs = [("-" + s[0], s[1]) for s in (term_signatures(inner) or [])] if inner else []
+            for sig in sigs or []:
+                yield AtomUse(sig, positive, nested, atom.symbol, location_of(lit))
+        elif atom.ast_type == ast.ASTType.BodyAggregate:
+            for elem in atom.elements:
+                for cond in elem.condition:
+                    yield from literal(cond, True)
+        elif atom.ast_type == ast.ASTType.Aggregate:
+            for elem in atom.elements:
+                yield from literal(elem.literal, True)
+                for cond in elem.condition:
+                    yield from literal(cond, True)
+
+    for item in body:
+        if item.ast_type == ast.ASTType.Literal:
+            yield from literal(item, False)
+        elif item.ast_type == ast.ASTType.ConditionalLiteral:
+            yield from literal(item.literal, True)
+            for cond in item.condition:
+                yield from literal(cond, True)
+
+
+def variables_in(node: ast.AST) -> list[str]:
+    """Names of the variables of an AST node, in order of first appearance (no duplicates)."""
+    names: list[str] = []
+
+    class _Collect(ast.Transformer):
+        def visit_Variable(self, var: ast.AST) -> ast.AST:
+            if var.name != "_" and var.name not in names:
+                names.append(var.name)
+            return var
+
+    _Collect()(node)
+    return names
+
+
+def global_variables(body: Sequence[ast.AST]) -> list[str]:
+    """Variables bound at the top level of a body (not local to an aggregate or condition)."""
+    names: list[str] = []
+    for item in body:
+        if item.ast_type != ast.ASTType.Literal:
+            continue
+        atom = item.atom
+        if atom.ast_type in (ast.ASTType.BodyAggregate, ast.ASTType.Aggregate):
+            parts = [g.term for g in (atom.left_guard, atom.right_guard) if g is not None]
+        else:
+            parts = [atom]
+        for part in parts:
+            for name in variables_in(part):
+                if name not in names:
+                    names.append(name)
+    return names
+
+
+# --------------------------------------------------------------------------- parsing
+
+
+@dataclass
+class _Parse:
+    statements: list[ast.AST] = field(default_factory=list)
+    diagnostics: list[Diagnostic] = field(default_factory=list)
+
+
+def parse_files(files: Sequence[str]) -> _Parse:
+    """Parse files (and their includes) with clingo's parser; its messages become diagnostics."""
+    check_sources(files)
+    result = _Parse()
+
+    def on_message(code: clingo.MessageCode, message: str) -> None:
+        msg = parse_clingo_message(message)
+        if code == clingo.MessageCode.FileIncluded:
+            # a file reached twice without a cycle (a diamond of includes); clingo reads it once
+            return
+        if msg.severity == "error":
+            text = msg.text + (f": {msg.detail}" if msg.detail else "")
+            result.diagnostics.append(error("syntax", text, msg.location))
+        else:
+            result.diagnostics.append(warning("syntax", msg.text, msg.location))
+
+    # clingo reads the files of one call last to first, so each file gets its own call, in the
+    # order given; a file already read (through an earlier file's #include) is read once.
+    read: set[str] = set()
+    for path in files:
+        statements: list[ast.AST] = []
+        try:
+            ast.parse_files([path], statements.append, logger=on_message, message_limit=100)
+        except RuntimeError:
+            if not any(d.severity.value == "error" for d in result.diagnostics):
+                result.diagnostics.append(error("syntax", "syntax error"))
+            return result
+        now: set[str] = set()
+        for stmt in statements:
+            key = os.path.realpath(stmt.location.begin.filename)
+            if key not in read:
+                result.statements.append(stmt)
+                now.add(key)
+        read |= now
+    return result
+
+
+# --------------------------------------------------------------------------- classification
+
+
+_UNSUPPORTED = {
+    ast.ASTType.ShowSignature: "#show is not part of an agent: the engine decides what is shown",
+    ast.ASTType.ShowTerm: "#show is not part of an agent: the engine decides what is shown",
+    ast.ASTType.Minimize: "optimisation statements are not part of an agent: selection is "
+    "by importance and rule order",
+    ast.ASTType.Heuristic: "#heuristic is not part of the rule language",
+    ast.ASTType.Edge: "#edge is not part of the rule language",
+    ast.ASTType.ProjectAtom: "#project is not part of the rule language",
+    ast.ASTType.ProjectSignature: "#project is not part of the rule language",
+    ast.ASTType.TheoryDefinition: "theory definitions are not part of the rule language",
+}
+
+
+class _Classifier:
+    def __init__(self, files: Sequence[str], allow_scripts: bool) -> None:
+        self.program = AgentProgram(tuple(files))
+        self.allow_scripts = allow_scripts
+        self.constants: dict[str, ast.AST] = {}
+        self.uses: list[tuple[str, AtomUse]] = []  # (role, use) for the name-clash check
+
+    # -- diagnostics
+    def err(self, code: str, message: str, where: Location) -> None:
+        self.program.diagnostics.append(error(code, message, where))
+
+    def misuse(self, message: str, where: Location) -> None:
+        self.err("reserved-misuse", message, where)
+
+    # -- statements
+    def statement(self, stmt: ast.AST) -> None:
+        t = stmt.ast_type
+        where = location_of(stmt)
+        if t == ast.ASTType.Comment:
+            return
+        if t == ast.ASTType.Program:
+            if stmt.name != "base" or stmt.parameters:
+                self.err("syntax", f"#program {stmt.name}: an agent is a single base program",
+                         where)
+            return
+        if t == ast.ASTType.Script:
+            if not self.allow_scripts:
+                self.err(
+                    "script",
+                    f"#script ({stmt.name}) blocks run code when the file is loaded; "
+                    "refused unless --allow-scripts is given",
+                    where,
+                )
+            else:
+                self.program.directives.append(stmt)
+            return
+        if t == ast.ASTType.Definition:
+            self.constants[stmt.name] = stmt.value
+            self.program.directives.append(stmt)
+            return
+        if t == ast.ASTType.Defined:
+            self.program.directives.append(stmt)
+            return
+        if t == ast.ASTType.External:
+            self.external(stmt, where)
+            return
+        if t == ast.ASTType.Rule:
+            self.rule(stmt, where)
+            return
+        self.err("syntax", _UNSUPPORTED.get(t, f"{t.name} statements are not part of the rule "
+                                                "language"), where)
+
+    def external(self, stmt: ast.AST, where: Location) -> None:
+        sigs = term_signatures(stmt.atom.symbol)
+        if sigs is None:
+            self.err("syntax", "#external must declare an atom", where)
+            return
+        for name, arity in sigs:
+            if name in RESERVED or name.startswith(INTERNAL_PREFIX):
+                self.misuse(f"{name}/{arity} is reserved and cannot be sensed", where)
+                return
+        ext = stmt.external_type
+        if not (ext.ast_type == ast.ASTType.SymbolicTerm and str(ext.symbol) == "false"):
+            self.err(
+                "syntax",
+                f"#external ... [{ext}]: sensed atoms are false unless perceived; "
+                "drop the truth value",
+                where,
+            )
+            return
+        for use in body_atoms(stmt.body):
+            self.check_reserved_in_belief_body(use, "the domain of a sensed predicate")
+        self.program.sensed.append(SensedDeclaration(stmt, tuple(sigs), where))
+
+    def rule(self, stmt: ast.AST, where: Location) -> None:
+        head = stmt.head
+        if head.ast_type != ast.ASTType.Literal:
+            kind = {
+                ast.ASTType.Aggregate: "choice rules",
+                ast.ASTType.HeadAggregate: "aggregates in rule heads",
+                ast.ASTType.Disjunction: "disjunctive rules",
+            }.get(head.ast_type, "this kind of rule head")
+            self.err(
+                "syntax",
+                f"{kind} are not part of the rule language: beliefs follow from the percept",
+                where,
+            )
+            return
+        atom = head.atom
+        if atom.ast_type == ast.ASTType.BooleanConstant:
+            if atom.value or head.sign != ast.Sign.NoSign:
+                self.err("syntax", "a rule head must be an atom or empty", where)
+                return
+            self.constraint(stmt, where)
+            return
+        if atom.ast_type != ast.ASTType.SymbolicAtom or head.sign != ast.Sign.NoSign:
+            self.err("syntax", "a rule head must be a positive atom", where)
+            return
+        if is_classical_negation(atom.symbol):
+            self.err(
+                "syntax",
+                "classical negation (-p) is not part of the rule language; use a predicate of "
+                "its own for the negative fact",
+                where,
+            )
+            return
+        sigs = term_signatures(atom.symbol)
+        if sigs is None:
+            self.err("syntax", "a rule head must be an atom", where)
+            return
+        names = {name for name, _ in sigs}
+        if names & {DESIRE, INTENTION, REACTION} and len(sigs) > 1:
+            self.misuse("a pool in the head of a desire, intention or reactive rule", where)
+            return
+        name, arity = sigs[0]
+        if name == DESIRE:
+            self.desire(stmt, atom.symbol, arity, where)
+        elif name == INTENTION:
+            self.intention(stmt, atom.symbol, arity, where, reactive=False)
+        elif name == REACTION:
+            self.intention(stmt, atom.symbol, arity, where, reactive=True)
+        elif name == RUNNING:
+            self.misuse("running/1 is the running plan, set by the executive layer, "
+                        "not by rules", where)
+        elif any(n.startswith(INTERNAL_PREFIX) for n in names):
+            self.misuse(f"predicate names starting with '{INTERNAL_PREFIX}' are reserved for the "
+                        "compiled encoding", where)
+        else:
+            self.belief(stmt, tuple(sigs), where)
+
+    def check_reserved_in_belief_body(self, use: AtomUse, role: str) -> None:
+        name, arity = use.signature
+        if name in RESERVED:
+            self.misuse(f"{role} may not depend on {name}/{arity}: beliefs come before desires, "
+                        "intentions and the running plan", use.location)
+        elif name.lstrip("-").startswith(INTERNAL_PREFIX):
+            self.misuse(f"predicate names starting with '{INTERNAL_PREFIX}' are reserved for the "
+                        "compiled encoding", use.location)
+
+    def belief(self, stmt: ast.AST, heads: tuple[Signature, ...], where: Location) -> None:
+        for use in body_atoms(stmt.body):
+            self.check_reserved_in_belief_body(use, "a belief")
+            self.uses.append(("belief", use))
+        self.program.beliefs.append(BeliefRule(stmt, heads, where))
+
+    def constraint(self, stmt: ast.AST, where: Location) -> None:
+        for use in body_atoms(stmt.body):
+            self.check_reserved_in_belief_body(use, "an admissible-perception constraint")
+            self.uses.append(("constraint", use))
+        index = len(self.program.constraints) + 1
+        self.program.constraints.append(Constraint(index, stmt, where))
+
+    def importance(self, term: ast.AST, where: Location) -> int | None:
+        """The integer value of an importance term: a number, -number, or a #const of one."""
+        if term.ast_type == ast.ASTType.SymbolicTerm:
+            sym = term.symbol
+            if sym.type == clingo.SymbolType.Number:
+                return int(sym.number)
+            if sym.type == clingo.SymbolType.Function and not sym.arguments and sym.name in \
+                    self.constants:
+                return self.importance(self.constants[sym.name], where)
+        if term.ast_type == ast.ASTType.UnaryOperation and \
+                term.operator_type == ast.UnaryOperator.Minus:
+            inner = self.importance(term.argument, where)
+            return None if inner is None else -inner
+        if term.ast_type == ast.ASTType.Function and not term.arguments and term.name in \
+                self.constants:
+            return self.importance(self.constants[term.name], where)
+        return None
+
+    def desire(self, stmt: ast.AST, head: ast.AST, arity: int, where: Location) -> None:
+        if arity != 2 or head.ast_type != ast.ASTType.Function:
+            self.misuse(f"desire/{arity}: a desire rule is desire(Desire, Importance) :- Just.",
+                        where)
+            return
+        desire, imp = head.arguments
+        if term_signatures(desire) is None or is_classical_negation(desire):
+            self.misuse(f"the desire '{desire}' must be a name, possibly with arguments", where)
+            return
+        importance = self.importance(imp, where)
+        if importance is None:
+            self.misuse(f"the importance '{imp}' of a desire rule must be an integer",
+                        location_of(imp))
+            return
+        self.check_desire_or_guard_body(stmt.body, "the justification of a desire", guard=False)
+        index = len(self.program.desires) + 1
+        self.program.desires.append(DesireRule(index, stmt, desire, importance, where))
+
+    def intention(self, stmt: ast.AST, head: ast.AST, arity: int, where: Location,
+                  reactive: bool) -> None:
+        expected = 1 if reactive else 2
+        shape = "reaction(Plan) :- Guard." if reactive else "intention(Desire, Plan) :- Guard."
+        name = REACTION if reactive else INTENTION
+        if arity != expected or head.ast_type != ast.ASTType.Function:
+            self.misuse(f"{name}/{arity}: a {'reactive' if reactive else 'intention'} rule is "
+                        f"{shape}", where)
+            return
+        goal = None if reactive else head.arguments[0]
+        plan = head.arguments[-1]
+        if goal is not None and (term_signatures(goal) is None or is_classical_negation(goal)):
+            self.misuse(f"the desire '{goal}' of an intention rule must be a name, possibly with "
+                        "arguments", location_of(goal))
+            return
+        if term_signatures(plan) is None:
+            self.misuse(f"the plan '{plan}' must be a name, possibly with arguments",
+                        location_of(plan))
+            return
+        running = self.check_desire_or_guard_body(stmt.body, "a guard", guard=True)
+        index = len(self.program.intentions) + 1
+        self.program.intentions.append(IntentionRule(index, stmt, goal, plan, running, where))
+
+    def check_desire_or_guard_body(self, body: Sequence[ast.AST], role: str,
+                                   guard: bool) -> ast.AST | None:
+        running: list[AtomUse] = []
+        for use in body_atoms(body):
+            name, arity = use.signature
+            if name == RUNNING:
+                if not guard:
+                    self.misuse(f"running/1 may appear only in the guard of an intention or "
+                                f"reactive rule, not in {role}", use.location)
+                elif arity != 1:
+                    self.misuse(f"running/{arity}: the running-plan precondition is running(Plan)",
+                                use.location)
+                elif not use.positive:
+                    self.misuse("the running-plan precondition must be a positive literal "
+                                "running(Plan), outside aggregates and conditions", use.location)
+                else:
+                    running.append(use)
+            elif name in RESERVED:
+                self.misuse(f"{role} may not use {name}/{arity}: desires and intentions are "
+                            "computed from beliefs, never the other way round", use.location)
+            elif name.lstrip("-").startswith(INTERNAL_PREFIX):
+                self.misuse(f"predicate names starting with '{INTERNAL_PREFIX}' are reserved for "
+                            "the compiled encoding", use.location)
+            else:
+                self.uses.append(("guard" if guard else "desire", use))
+        if len(running) > 1:
+            self.misuse("a guard holds at most one running-plan precondition running(Plan)",
+                        running[1].location)
+        return running[0].node.arguments[0] if len(running) == 1 else None
+
+    # -- whole-program checks
+    def finish(self) -> AgentProgram:
+        program = self.program
+        sensed = program.sensed_signatures
+        for rule in program.beliefs:
+            for sig in rule.heads:
+                if sig in sensed:
+                    self.err(
+                        "sensed-defined",
+                        f"{sig[0]}/{sig[1]} is sensed (declared #external), so no rule or fact "
+                        "may define it: its atoms come from the percept only",
+                        rule.location,
+                    )
+        belief_names = {name for rule in program.beliefs for name, _ in rule.heads}
+        belief_names |= {name for name, _ in sensed}
+        belief_names |= {use.signature[0] for _, use in self.uses}
+        for desire_rule in program.desires:
+            for name, _ in term_signatures(desire_rule.desire) or []:
+                if name in belief_names:
+                    self.err(
+                        "desire-belief-clash",
+                        f"the desire '{name}' is also the name of a belief predicate; "
+                        "desires and beliefs must have different names",
+                        location_of(desire_rule.desire),
+                    )
+        program.diagnostics.extend(stratification(program))
+        return program
+
+
+def stratification(program: AgentProgram) -> list[Diagnostic]:
+    """Errors for negation through a cycle of belief predicates (the belief base not stratified).
+
+    The dependency graph has an edge from each head predicate of an inference rule to every
+    predicate of its body; an edge is negative for a ``not`` literal or any atom inside an
+    aggregate or a condition (conservatively: those are not monotone). A cycle through a
+    negative edge means the belief base may have no or several stable models.
+    """
+    edges: dict[Signature, list[tuple[Signature, bool, Location]]] = {}
+    for rule in program.beliefs:
+        for head in rule.heads:
+            for use in body_atoms(rule.node.body):
+                edges.setdefault(head, []).append((use.signature, use.positive, use.location))
+    # Tarjan's strongly connected components
+    index: dict[Signature, int] = {}
+    low: dict[Signature, int] = {}
+    stack: list[Signature] = []
+    on_stack: set[Signature] = set()
+    components: list[set[Signature]] = []
+    counter = 0
+
+    def strongconnect(v: Signature) -> None:
+        nonlocal counter
+        work = [(v, iter(edges.get(v, [])))]
+        index[v] = low[v] = counter
+        counter += 1
+        stack.append(v)
+        on_stack.add(v)
+        while work:
+            node, it = work[-1]
+            advanced = False
+            for w, _, _ in it:
+                if w not in index:
+                    index[w] = low[w] = counter
+                    counter += 1
+                    stack.append(w)
+                    on_stack.add(w)
+                    work.append((w, iter(edges.get(w, []))))
+                    advanced = True
+                    break
+                if w in on_stack:
+                    low[node] = min(low[node], index[w])
+            if advanced:
+                continue
+            work.pop()
+            if work:
+                low[work[-1][0]] = min(low[work[-1][0]], low[node])
+            if low[node] == index[node]:
+                comp: set[Signature] = set()
+                while True:
+                    w = stack.pop()
+                    on_stack.discard(w)
+                    comp.add(w)
+                    if w == node:
+                        break
+                components.append(comp)
+
+    for v in list(edges):
+        if v not in index:
+            strongconnect(v)
+    found: list[Diagnostic] = []
+    for comp in components:
+        for head in sorted(comp):
+            for target, positive, where in edges.get(head, []):
+                if not positive and target in comp:
+                    cycle = _cycle(edges, target, head, comp)
+                    path = " -> ".join(f"{n}/{a}" for n, a in [head, *cycle])
+                    found.append(error(
+                        "unstratified",
+                        f"negation through a cycle: {path} (the negative step is "
+                        f"{head[0]}/{head[1]} -> not {target[0]}/{target[1]}); the belief base "
+                        "must be stratified to have exactly one stable model",
+                        where,
+                    ))
+    return found
+
+
+def _cycle(edges: dict[Signature, list[tuple[Signature, bool, Location]]], start: Signature,
+           goal: Signature, comp: set[Signature]) -> list[Signature]:
+    """A shortest path start -> ... -> goal inside one component (breadth first)."""
+    previous: dict[Signature, Signature | None] = {start: None}
+    queue = [start]
+    while queue:
+        node = queue.pop(0)
+        if node == goal:
+            break
+        for w, _, _ in edges.get(node, []):
+            if w in comp and w not in previous:
+                previous[w] = node
+                queue.append(w)
+    path: list[Signature] = []
+    step: Signature | None = goal
+    while step is not None:
+        path.append(step)
+        step = previous.get(step)
+    return list(reversed(path))
+
+
+def read_agent(files: Sequence[str], allow_scripts: bool = False) -> AgentProgram:
+    """Read and classify an agent's files. Raises BdiError only when the files cannot be parsed."""
+    parsed = parse_files(files)
+    syntax_errors = [d for d in parsed.diagnostics if d.severity.value == "error"]
+    if syntax_errors:
+        raise BdiError(syntax_errors)
+    classifier = _Classifier(files, allow_scripts)
+    classifier.program.diagnostics.extend(parsed.diagnostics)
+    for stmt in parsed.statements:
+        classifier.statement(stmt)
+    return classifier.finish()

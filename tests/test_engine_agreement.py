@@ -1,0 +1,80 @@
+"""The engine agrees with itself: both selection encodings, and multi-shot against fresh grounding.
+
+Random stratified agents (bdi.generate) and random admissible percepts (bdi.space), all seeded.
+"""
+
+from __future__ import annotations
+
+import random
+from pathlib import Path
+
+import pytest
+
+from bdi.compiler import Selection, compile_agent
+from bdi.engine import Deliberator, deliberate_fresh
+from bdi.generate import generate_agent
+from bdi.space import PerceptSpace
+from conftest import PAPER
+
+
+def _agents(tmp_path: Path, seeds: range) -> list[str]:
+    files = []
+    for seed in seeds:
+        path = tmp_path / f"random{seed}.lp"
+        path.write_text(generate_agent(seed))
+        files.append(str(path))
+    return files
+
+
+def test_selection_encodings_agree_on_1000_random_cases(tmp_path: Path) -> None:
+    cases = 0
+    seen = {"reaction": 0, "intention": 0, "none": 0}
+    for seed, path in zip(range(50), _agents(tmp_path, range(50)), strict=True):
+        aggregate = Deliberator(compile_agent([path], Selection.AGGREGATE))
+        optimize = Deliberator(compile_agent([path], Selection.OPTIMIZE))
+        space = PerceptSpace(aggregate.agent.program, seed)
+        plans = [None, *sorted(aggregate.plans)]
+        rng = random.Random(seed)
+        for _ in range(20):
+            percept, running = space.sample(), rng.choice(plans)
+            assert percept is not None
+            a = aggregate.deliberate(percept, running)
+            b = optimize.deliberate(percept, running)
+            assert a == b, f"agent seed {seed}, percept {percept}, running {running}"
+            cases += 1
+            seen["none" if a.selected is None else a.selected.kind] += 1
+    assert cases >= 1000
+    # the cases exercise every branch of the selection
+    assert min(seen.values()) > 50, seen
+
+
+@pytest.mark.parametrize("selection", list(Selection))
+def test_multishot_agrees_with_fresh_grounding_on_long_sequences(tmp_path: Path,
+                                                                 selection: Selection) -> None:
+    files = [*_agents(tmp_path, range(100, 106)), PAPER]
+    for seed, path in enumerate(files):
+        agent = compile_agent([path], selection)
+        deliberator = Deliberator(agent)
+        space = PerceptSpace(agent.program, seed)
+        plans = [None, *sorted(deliberator.plans)]
+        rng = random.Random(seed)
+        for step in range(60):
+            if rng.random() < 0.1:  # the executive layer reports the plan ended, or changed
+                deliberator.running = rng.choice(plans)
+            percept = space.sample()
+            assert percept is not None
+            running = deliberator.running
+            multishot = deliberator.cycle(percept).deliberation
+            fresh = deliberate_fresh(agent, percept, running)
+            assert multishot == fresh, f"{path} step {step}: {percept} running {running}"
+
+
+def test_multishot_never_grounds_again(tmp_path: Path) -> None:
+    """Cycles only assign externals: the ground program does not grow."""
+    (path,) = _agents(tmp_path, range(7, 8))
+    deliberator = Deliberator(compile_agent([path]))
+    atoms_before = len(deliberator.control.symbolic_atoms)
+    space = PerceptSpace(deliberator.agent.program, 7)
+    for _ in range(200):
+        deliberator.cycle(space.sample() or [])
+    assert len(deliberator.control.symbolic_atoms) == atoms_before
