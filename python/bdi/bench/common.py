@@ -1,0 +1,64 @@
+"""Shared pieces of the benchmarks: synthetic agents of a given size, and latency statistics."""
+
+from __future__ import annotations
+
+import statistics
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+from ..generate import GeneratorConfig, generate_agent
+
+
+def synthetic_config(rules: int) -> GeneratorConfig:
+    """A random-agent configuration with about ``rules`` rules in all (beliefs, desires,
+    intentions), and sensed domains that grow with it."""
+    scale = max(1, rules // 10)
+    return GeneratorConfig(
+        objects=min(3 + scale // 20, 8),
+        sensed=max(3, scale // 2),
+        layers=min(2 + scale // 10, 8),
+        beliefs_per_layer=max(1, scale // 4),
+        rules_per_belief=2,
+        desires=max(2, scale),
+        desire_rules=max(3, 2 * scale),
+        intention_rules=max(4, 5 * scale),
+        reaction_rules=max(1, scale // 5),
+        plans=max(3, scale),
+    )
+
+
+def synthetic_agent(rules: int, folder: Path, seed: int = 1) -> str:
+    path = folder / f"synthetic-{rules}.lp"
+    path.write_text(generate_agent(seed, synthetic_config(rules)))
+    return str(path)
+
+
+@dataclass(frozen=True)
+class Latency:
+    median_ms: float
+    p99_ms: float
+    samples: int
+
+    def __str__(self) -> str:
+        return f"{self.median_ms:.3f} ms (p99 {self.p99_ms:.3f})"
+
+
+def latency(step: Callable[[int], object], count: int, warmup: int) -> Latency:
+    """Run step(i) warmup + count times; statistics over the last count runs, in milliseconds."""
+    for i in range(warmup):
+        step(i)
+    times: list[float] = []
+    clock = time.perf_counter
+    for i in range(count):
+        start = clock()
+        step(warmup + i)
+        times.append((clock() - start) * 1000.0)
+    return summarize(times)
+
+
+def summarize(times_ms: Sequence[float]) -> Latency:
+    ordered = sorted(times_ms)
+    p99 = ordered[min(len(ordered) - 1, int(0.99 * len(ordered)))]
+    return Latency(statistics.median(ordered), p99, len(ordered))
