@@ -1,0 +1,178 @@
+"""The Prolog reference semantics, driven from Python: one persistent ``swipl`` process.
+
+Starting SWI-Prolog costs tens of milliseconds, so one process serves a whole comparison (and
+every agent in it, each in a module of its own). Requests and answers are single lines:
+requests are Prolog terms; answers are clingo terms (specs/reference.pl, "Protocol").
+"""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import tempfile
+import threading
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import clingo
+
+from . import paths
+from .compiler import CompiledAgent
+from .engine import Applicable, Deliberation, Justified, Reaction, Selected
+from .errors import BdiError
+from .language import INTERNAL_PREFIX, RUNNING
+from .prolog import predicate, quote, symbol_atom, symbol_term, translate
+
+REFERENCE_PL = paths.ROOT / "specs" / "reference.pl"
+_ANSWER = "@@ "
+
+
+def swipl_path() -> str:
+    found = shutil.which("swipl")
+    if found is None:
+        raise BdiError.single(
+            "swipl", "swipl (SWI-Prolog) is not installed: `make setup` installs it "
+                     "(apt-get install swi-prolog-nox)")
+    return found
+
+
+class PrologError(RuntimeError):
+    """The reference process answered with an error, or stopped."""
+
+
+class PrologProcess:
+    """One ``swipl`` running ``reference:serve``; requests are answered in order."""
+
+    def __init__(self, reference: Path = REFERENCE_PL) -> None:
+        self.reference = reference
+        if not reference.is_file():
+            raise BdiError.single("read", f"cannot read {reference}: no such file")
+        self._process = subprocess.Popen(
+            [swipl_path(), "-q", "-f", "none", "-g", "reference:serve", "-t", "halt",
+             str(reference)],
+            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+            text=True, bufsize=1,
+        )
+        self._stderr: list[str] = []
+        self._drain = threading.Thread(target=self._read_stderr, daemon=True)
+        self._drain.start()
+        self._folder = tempfile.TemporaryDirectory(prefix="bdi-reference-")
+        self._agents = 0
+        if self.request("ping.") != "pong":
+            raise PrologError("the reference did not answer")
+
+    def _read_stderr(self) -> None:
+        assert self._process.stderr is not None
+        for line in self._process.stderr:
+            self._stderr.append(line.rstrip("\n"))
+
+    def request(self, text: str) -> str:
+        """Send one request (a Prolog term ending with '.') and return the answer line."""
+        stdin, stdout = self._process.stdin, self._process.stdout
+        assert stdin is not None and stdout is not None
+        try:
+            stdin.write(text + "\n")
+            stdin.flush()
+        except BrokenPipeError:
+            raise PrologError(self._died()) from None
+        while True:
+            line = stdout.readline()
+            if not line:
+                raise PrologError(self._died())
+            if line.startswith(_ANSWER):
+                answer = line[len(_ANSWER):].rstrip("\n")
+                if answer.startswith("error "):
+                    raise PrologError(answer[len("error "):])
+                return answer
+
+    def _died(self) -> str:
+        self._process.wait(timeout=5)
+        tail = "\n".join(self._stderr[-10:])
+        return f"the Prolog reference stopped (exit {self._process.returncode}): {tail}"
+
+    def load(self, agent: CompiledAgent) -> ReferenceAgent:
+        """Translate an agent and load it into a module of its own."""
+        self._agents += 1
+        module = f"agent{self._agents}"
+        path = Path(self._folder.name) / f"{module}.pl"
+        path.write_text(translate(agent))
+        self.request(f"load({module}, {quote(str(path))}).")
+        return ReferenceAgent(self, module, agent)
+
+    def close(self) -> None:
+        if self._process.poll() is None:
+            try:
+                assert self._process.stdin is not None
+                self._process.stdin.close()
+                self._process.wait(timeout=5)
+            except (OSError, subprocess.TimeoutExpired):
+                self._process.kill()
+        self._folder.cleanup()
+
+    def __enter__(self) -> PrologProcess:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+def _running_term(running: clingo.Symbol | None) -> str:
+    return "none" if running is None else f"some({symbol_term(running)})"
+
+
+def _percept_term(percept: Iterable[clingo.Symbol]) -> str:
+    return "[" + ",".join(symbol_atom(a) for a in percept) + "]"
+
+
+@dataclass
+class ReferenceAgent:
+    """An agent loaded into the reference process."""
+
+    process: PrologProcess
+    module: str
+    agent: CompiledAgent
+    last_micros: int = 0
+
+    def deliberate(self, percept: Iterable[clingo.Symbol],
+                   running: clingo.Symbol | None) -> Deliberation:
+        """Steps 1 to 5 of one cycle, as the reference computes them."""
+        answer = self.process.request(
+            f"cycle({self.module}, {_percept_term(percept)}, {_running_term(running)}).")
+        result = clingo.parse_term(answer)
+        jd, ai, reactions, selected, micros = result.arguments
+        self.last_micros = micros.number
+        justified = sorted((Justified(j.arguments[0], j.arguments[1].number)
+                            for j in jd.arguments), key=lambda j: (str(j.desire), j.importance))
+        applicable = sorted((Applicable(a.arguments[0], a.arguments[1].number,
+                                        a.arguments[2].number) for a in ai.arguments),
+                            key=lambda a: (a.rule, a.plan, a.importance))
+        reacts = sorted((Reaction(r.arguments[0], r.arguments[1].number)
+                         for r in reactions.arguments), key=lambda r: (r.rule, r.plan))
+        chosen = None
+        if selected.name == "s":
+            plan, imp, rule = selected.arguments
+            importance = imp.number if imp.type == clingo.SymbolType.Number else None
+            chosen = Selected(plan, importance, rule.number)
+        return Deliberation(tuple(justified), tuple(applicable), tuple(reacts), chosen)
+
+    def beliefs(self, percept: Iterable[clingo.Symbol],
+                running: clingo.Symbol | None) -> tuple[clingo.Symbol, ...]:
+        """The actual beliefs (Def. 2) under a percept, every belief predicate enumerated."""
+        self.deliberate(percept, running)
+        program = self.agent.program
+        signatures = {h for rule in program.beliefs for h in rule.heads}
+        signatures |= program.sensed_signatures
+        wanted = [(n, a) for n, a in sorted(signatures)
+                  if not n.startswith(INTERNAL_PREFIX) and n != RUNNING]
+        query = ",".join(f"{predicate(n)}/{a}" for n, a in wanted)
+        answer = self.process.request(f"beliefs({self.module}, [{query}]).")
+        return tuple(sorted(clingo.parse_term(answer).arguments[0].arguments))
+
+    def timed_cycles(self, cycles: Sequence[tuple[Sequence[clingo.Symbol],
+                                                  clingo.Symbol | None]]) -> list[int]:
+        """Microseconds per cycle measured inside Prolog (no pipe in the figure)."""
+        items = ",".join(f"c({_percept_term(p)},{_running_term(r)})" for p, r in cycles)
+        answer = self.process.request(f"repeat_cycles({self.module}, [{items}]).")
+        return [a.number for a in clingo.parse_term(answer).arguments[0].arguments]
+
