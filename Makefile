@@ -8,7 +8,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: setup test match lint clean
+.PHONY: setup test match compare lint clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -35,6 +35,14 @@ match: setup
 	@echo "No match is played yet: the world and the executive layer are not built."
 	@echo "Running the paper's Example 1 (asp/examples/percepts/example1.lp) through the engine:"
 	$(BIN)/bdi decide asp/examples/paper.lp --percept asp/examples/percepts/example1.lp
+
+## compare: the ASP engine against the Prolog reference: every shipped agent over 1000
+## sampled cycles, and 500 generated agents over 10 cycles each
+compare: setup
+	@for agent in $$($(BIN)/python -m bdi.paths agents); do \
+	  $(BIN)/bdi compare $$agent --cycles 1000 || exit $$?; \
+	done
+	$(BIN)/bdi compare --generated 500 --cycles 10
 
 ## lint: ruff and mypy (installs the lint extras)
 lint: setup

@@ -6,14 +6,18 @@ import argparse
 import json
 import os
 import sys
+import tempfile
 from collections.abc import Callable, Sequence
+from pathlib import Path
 
 import clingo
 
+from .compare import Comparator, compare_generated, json_report, text_report
 from .compiler import DEFAULT_SELECTION, Selection, compile_agent
 from .engine import Deliberator, PerceptError
 from .errors import BdiError
 from .percepts import explain_percept_error, read_percepts
+from .reference import REFERENCE_PL, PrologError, PrologProcess
 from .report import cycle_json
 
 EXIT_OK, EXIT_FINDINGS, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
@@ -76,6 +80,42 @@ def cmd_compile(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def cmd_compare(args: argparse.Namespace) -> int:
+    if bool(args.agent) == (args.generated is not None):
+        raise BdiError.single("usage", "give either agent files or --generated N")
+    if args.exhaustive and (args.percepts or args.generated is not None):
+        raise BdiError.single("usage", "--exhaustive enumerates percepts itself: it takes "
+                              "neither --percepts nor --generated")
+    beliefs = not args.no_beliefs
+    with PrologProcess(Path(args.reference)) as process:
+        if args.generated is not None:
+            with tempfile.TemporaryDirectory(prefix="bdi-generated-") as folder:
+                result = compare_generated(process, args.generated, args.cycles, args.seed,
+                                           Path(folder), beliefs)
+            label = f"generated agents (seeds {args.seed}..{args.seed + args.generated - 1})"
+        else:
+            agent = compile_agent(args.agent, Selection(args.selection), args.allow_scripts)
+            comparator = Comparator(agent, process, beliefs)
+            if args.exhaustive:
+                result = comparator.exhaustive(args.limit)
+            elif args.percepts:
+                percepts = read_percepts(args.percepts)
+                for percept in percepts:
+                    try:
+                        comparator.carried(iter([percept.symbols]))
+                    except PerceptError as exc:
+                        raise explain_percept_error(exc, agent.program, percept) from None
+                result = comparator.result
+            else:
+                result = comparator.sampled(args.cycles, args.seed)
+            label = " ".join(args.agent)
+    if args.format == "json":
+        print(json.dumps(json_report(result)))
+    else:
+        print(text_report(result, label))
+    return EXIT_FINDINGS if result.disagreements else EXIT_OK
+
+
 def _print_warnings(warnings: Sequence[object]) -> None:
     for w in warnings:
         print(w.render(), file=sys.stderr)  # type: ignore[attr-defined]
@@ -96,6 +136,29 @@ def build_parser() -> argparse.ArgumentParser:
     _add_agent_arguments(p)
     p.add_argument("-o", "--output", metavar="OUT.lp", help="output file (default: stdout)")
     p.set_defaults(run=cmd_compile)
+
+    p = sub.add_parser("compare", help="run the ASP engine and the Prolog reference side by side")
+    p.add_argument("agent", nargs="*", metavar="AGENT.lp", help="the agent's files, in rule order")
+    p.add_argument("--cycles", type=int, default=1000, metavar="N",
+                   help="sampled cycles (per program with --generated; default 1000)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the percept sampling")
+    p.add_argument("--percepts", nargs="+", metavar="FILE",
+                   help="percept files as consecutive cycles, instead of sampling")
+    p.add_argument("--exhaustive", action="store_true",
+                   help="every admissible percept under every running plan")
+    p.add_argument("--limit", type=int, default=100_000, metavar="N",
+                   help="most cycles --exhaustive may run (default 100000)")
+    p.add_argument("--generated", type=int, metavar="N",
+                   help="compare N random stratified agents instead of given files")
+    p.add_argument("--format", choices=["text", "json"], default="text")
+    p.add_argument("--no-beliefs", action="store_true",
+                   help="do not compare the actual beliefs (Def. 2), only desires on")
+    p.add_argument("--selection", choices=[s.value for s in Selection],
+                   default=DEFAULT_SELECTION.value, help="selection encoding of the engine")
+    p.add_argument("--reference", default=str(REFERENCE_PL), metavar="FILE.pl",
+                   help="the Prolog reference semantics (default: specs/reference.pl)")
+    p.add_argument("--allow-scripts", action="store_true", help=argparse.SUPPRESS)
+    p.set_defaults(run=cmd_compare)
     return parser
 
 
@@ -108,6 +171,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         for diagnostic in exc.diagnostics:
             print(diagnostic.render(), file=sys.stderr)
         return EXIT_BAD_INPUT
+    except PrologError as exc:
+        print(f"error: the Prolog reference failed: {exc}", file=sys.stderr)
+        return EXIT_INTERNAL
     except KeyboardInterrupt:
         return 130
     except Exception as exc:  # an internal fault, not bad input: still no traceback by default

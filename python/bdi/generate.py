@@ -5,11 +5,14 @@ and by ``make compare`` (the ASP engine agrees with the Prolog reference) to exe
 semantics on many programs, not only the shipped ones. Every generated program is safe and
 stratified by construction:
 
-* sensed predicates ``s<i>`` of arity 0 to 2 over the objects ``o1..oK`` (``#external``);
+* sensed predicates ``s<i>`` of arity 0 to 2 over the objects ``o1..oK`` (``#external``), and a
+  numeric one ``level/1`` over ``1..4``;
 * strict facts ``obj/1`` and a binary relation ``link/2``;
 * belief layers ``b<l>_<i>``: positive literals from sensed and lower or equal layers, negated
   literals from sensed and strictly lower layers, sometimes positive recursion (a transitive
   closure);
+* arithmetic, comparisons, ``#count``/``#sum``/``#min``/``#max`` aggregates and conditional
+  literals over lower layers;
 * admissible-perception constraints over sensed atoms;
 * desires ``d<i>`` with and without arguments, importances drawn with ties;
 * intention rules with variables, plans shared across rules, running-plan preconditions, and
@@ -37,6 +40,8 @@ class GeneratorConfig:
     constraints: int = 1
     plans: int = 4
     importances: tuple[int, ...] = (1, 5, 5, 10, 20)
+    #: numeric sensed values, arithmetic, aggregates and conditional literals
+    extras: bool = True
 
 
 @dataclass(frozen=True)
@@ -153,6 +158,8 @@ class _Generator:
                 out.append(f"reach{layer}(X,Y) :- {edge}(X,Y).")
                 out.append(f"reach{layer}(X,Z) :- reach{layer}(X,Y), {edge}(Y,Z).")
                 layer_preds.append(_Pred(f"reach{layer}", 2))
+            if layer == 0 and cfg.extras:
+                layer_preds.extend(self.extras(sensed))
             lower = lower + layer_preds
             beliefs.extend(layer_preds)
         usable = sensed + beliefs + strict
@@ -194,6 +201,26 @@ class _Generator:
         rng.shuffle(rules)
         out.extend(text for _, text in rules)
         return "\n".join(out) + "\n"
+
+    def extras(self, sensed: list[_Pred]) -> list[_Pred]:
+        """Beliefs by arithmetic, aggregates and conditions, over sensed atoms only (so they
+        stay stratified: an aggregate or a condition counts as negation)."""
+        rng, out = self.rng, self.lines
+        out.append("#external level(N) : N = 1..4.")
+        out.append(":- level(N), level(M), N != M.")
+        sensed.append(_Pred("level", 1))
+        unary = [p.name for p in sensed if p.arity == 1 and p.name != "level"] or ["obj"]
+        a, b = rng.choice(unary), rng.choice(unary)
+        bound = rng.randint(1, 3)
+        out.append(f"high(N) :- level(N), N > {rng.randint(1, 3)}.")
+        out.append("next(M) :- level(N), M = (N * 2 + 1) \\ 5.")
+        out.append(f"crowd :- #count {{ X : {a}(X) }} >= {bound}.")
+        out.append(f"load(S) :- S = #sum {{ N,X : level(N), {b}(X) }}.")
+        out.append(f"least(M) :- M = #min {{ X : {a}(X) ; o9 : level(4) }}, M != #sup.")
+        out.append(f"every :- {a}(X) : obj(X).")
+        out.append("span(X) :- X = 1..3, not level(X).")
+        return [_Pred("high", 1), _Pred("next", 1), _Pred("crowd", 0), _Pred("load", 1),
+                _Pred("least", 1), _Pred("every", 0), _Pred("span", 1)]
 
     def plan(self, plans: list[_Pred], bound: list[str]) -> str:
         p = self.rng.choice(plans)

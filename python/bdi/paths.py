@@ -14,3 +14,18 @@ TEAMS_DIR = ASP_DIR / "teams"
 
 def selection_file(selection: str) -> Path:
     return ENGINE_DIR / f"select-{selection}.lp"
+
+
+def shipped_agents() -> list[Path]:
+    """Every agent the project ships: the paper's, and each role of each team
+    (``asp/teams/<team>/roles/<role>.lp``, which include the team's shared files)."""
+    return [EXAMPLES_DIR / "paper.lp", *sorted(TEAMS_DIR.glob("*/roles/*.lp"))]
+
+
+if __name__ == "__main__":
+    import sys
+
+    if sys.argv[1:] != ["agents"]:
+        raise SystemExit("usage: python -m bdi.paths agents")
+    for agent in shipped_agents():
+        print(agent.relative_to(ROOT))

@@ -79,9 +79,15 @@ class PerceptSpace:
                 if limit is not None and count >= limit:
                     return
 
-    def count(self, limit: int) -> int:
-        """The number of admissible percepts, counting at most up to ``limit + 1``."""
-        n = 0
-        for _ in self.enumerate(limit + 1):
-            n += 1
-        return n
+    def count(self, cap: int) -> int:
+        """The number of admissible percepts, or ``cap + 1`` when there are more than cap."""
+        config: Any = self.control.configuration
+        config.solve.models = str(cap + 1)
+        found = 0
+
+        def on_model(_: clingo.Model) -> None:
+            nonlocal found
+            found += 1
+
+        self.control.solve(on_model=on_model)
+        return found
