@@ -70,11 +70,17 @@ def test_multishot_agrees_with_fresh_grounding_on_long_sequences(tmp_path: Path,
 
 
 def test_multishot_never_grounds_again(tmp_path: Path) -> None:
-    """Cycles only assign externals: the ground program does not grow."""
+    """Cycles only assign externals and solve: no grounding, no new atoms."""
     (path,) = _agents(tmp_path, range(7, 8))
     deliberator = Deliberator(compile_agent([path]))
     atoms_before = len(deliberator.control.symbolic_atoms)
+
+    def no_grounding(*args: object, **kwargs: object) -> None:
+        raise AssertionError("a cycle grounded the program again")
+
+    deliberator.control.ground = no_grounding  # type: ignore[method-assign]
+    deliberator.control.add = no_grounding  # type: ignore[method-assign]
     space = PerceptSpace(deliberator.agent.program, 7)
     for _ in range(200):
         deliberator.cycle(space.sample() or [])
-    assert len(deliberator.control.symbolic_atoms) == atoms_before
+    assert len(deliberator.control.symbolic_atoms) <= atoms_before

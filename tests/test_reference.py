@@ -1,0 +1,224 @@
+"""The Prolog reference (specs/reference.pl) against the ASP engine, and `bdi compare`."""
+
+from __future__ import annotations
+
+import itertools
+import json
+import re
+from collections.abc import Iterator
+from pathlib import Path
+
+import clingo
+import pytest
+
+from bdi.compare import Comparator, compare_generated
+from bdi.compiler import compile_agent
+from bdi.engine import Deliberator
+from bdi.percepts import read_percept
+from bdi.reference import REFERENCE_PL, PrologProcess
+from conftest import EXAMPLE1, PAPER, atoms
+
+
+@pytest.fixture(scope="module")
+def prolog() -> Iterator[PrologProcess]:
+    """One persistent swipl for the whole module, as for one comparison."""
+    with PrologProcess() as process:
+        yield process
+
+
+def test_paper_example_7_in_the_reference(prolog: PrologProcess) -> None:
+    agent = compile_agent([PAPER])
+    reference = prolog.load(agent)
+    d = reference.deliberate(read_percept(EXAMPLE1).symbols, None)
+    assert [(str(j.desire), j.importance) for j in d.justified] == [("attack", 15), ("defend", 5)]
+    assert [(str(a.plan), a.importance, a.rule) for a in d.applicable] == [
+        ("goto(opPenArea,right)", 15, 3), ("goto(middle,left)", 5, 4)]
+    assert d.selected is not None and (str(d.selected.plan), d.selected.rule) == (
+        "goto(opPenArea,right)", 3)
+
+
+# Terms of every kind clingo orders: the reference must tie-break plans exactly like clingo.
+TERMS = ['-5', '0', '7', 'a', 'b', 'z', '"s"', '"t"', '-a', 'f(a)', 'f(b)', '(a,)', '(a,b)',
+         'g(1,2)', 'f(a,b)', '-f(a)', '()', 'f(g(a))', 'f(z,a)', '"a\\"b"']
+
+
+def test_term_order_and_printing_match_clingo(prolog: PrologProcess, write) -> None:
+    """Every pair of terms as the two plan instances of one rule: the same plan is selected,
+    which is the smaller in clingo's order, printed back exactly."""
+    items = ";".join(TERMS)
+    agent = compile_agent([write(f"item({items}).\n#external pick(X) : item(X).\n"
+                                 "desire(d, 1) :- pick(_).\nintention(d, go(X)) :- pick(X).\n")])
+    engine, reference = Deliberator(agent), prolog.load(agent)
+    symbols = [clingo.parse_term(t) for t in TERMS]
+    for a, b in itertools.combinations(symbols, 2):
+        percept = [clingo.Function("pick", [a]), clingo.Function("pick", [b])]
+        ours, theirs = engine.deliberate(percept, None), reference.deliberate(percept, None)
+        assert ours == theirs, (a, b)
+        assert ours.selected is not None
+        assert ours.selected.plan == clingo.Function("go", [min(a, b)])
+
+
+ARITHMETIC = """
+#external v(N) : N = -3..3.
+:- v(X), v(Y), v(Z), X < Y, Y < Z.
+quotient(X / Y) :- v(X), v(Y).
+remainder(X \\ Y) :- v(X), v(Y).
+power(X ** Y) :- v(X), v(Y).
+bits(X & Y, X ? Y, X ^ Y, ~X) :- v(X), v(Y).
+absolute(|X - 10|) :- v(X).
+wrap(2147483647 + X) :- v(X).
+sign(-X) :- v(X).
+between(X) :- v(Y), X = Y..2.
+ordered(X, Y) :- v(X), v(Y), X < Y.
+count(N) :- N = #count { X : v(X) }.
+total(S) :- S = #sum { X : v(X) }.
+positive(S) :- S = #sum+ { X : v(X) }.
+smallest(M) :- M = #min { X : v(X) }.
+largest(M) :- M = #max { X, a : v(X) }.
+num(-3..3).
+all_small :- v(X) : num(X), X < -1.
+some_pair :- { v(X) : X > 0 } >= 2.
+desire(d(N), 2) :- v(N), N >= 0.
+desire(d(N), 1) :- v(N).
+intention(d(N), go(N * N)) :- v(N), not v(N + 1).
+"""
+
+
+def test_arithmetic_aggregates_and_conditions_agree_exhaustively(prolog: PrologProcess,
+                                                                 write) -> None:
+    """clingo's integer semantics (division toward zero, remainder, powers, 32-bit wrap,
+    undefined operations), aggregates and conditional literals, on every admissible percept."""
+    agent = compile_agent([write(ARITHMETIC)])
+    comparator = Comparator(agent, prolog)
+    result = comparator.exhaustive(limit=100_000)
+    assert result.disagreements == []
+    # 1 + 7 + 21 admissible percepts (at most two values), each under every running plan
+    assert result.cycles == 29 * (1 + len(comparator.deliberator.plans))
+
+
+RECURSION = """
+node(a;b;c;d).
+#external edge(X, Y) : node(X), node(Y), X != Y.
+:- edge(X, Y), edge(Y, X).
+reach(X, Y) :- edge(X, Y).
+reach(X, Z) :- reach(X, Y), edge(Y, Z).
+cut(X) :- node(X), not reach(a, X).
+desire(visit(X), 3) :- reach(a, X).
+desire(guard, 1) :- cut(X).
+intention(visit(X), goto(X)) :- not cut(X).
+intention(guard, goto(X)) :- cut(X), running(goto(Y)), Y != X.
+intention(guard, wait) :- node(X), not reach(X, a).
+reaction(stop) :- reach(a, a).
+"""
+
+
+def test_recursion_through_tabling_agrees(prolog: PrologProcess, write) -> None:
+    agent = compile_agent([write(RECURSION)])
+    result = Comparator(agent, prolog).sampled(cycles=300, seed=5)
+    assert result.cycles == 300 and result.disagreements == []
+
+
+def test_generated_programs_agree(prolog: PrologProcess, tmp_path: Path) -> None:
+    result = compare_generated(prolog, programs=40, cycles=10, seed=1000, folder=tmp_path)
+    assert result.cycles == 400
+    assert result.disagreements == []
+
+
+@pytest.fixture
+def altered_reference(tmp_path: Path) -> Path:
+    """The reference with one deliberate bug: intentions tie to the *latest* rule."""
+    text = REFERENCE_PL.read_text()
+    correct = "findall(R0, member(app(_, Imp, R0), AI), Rules), min_list(Rules, R),"
+    assert correct in text
+    path = tmp_path / "altered-reference.pl"
+    path.write_text(text.replace(correct, correct.replace("min_list", "max_list")))
+    return path
+
+
+def test_comparison_detects_an_altered_reference(altered_reference: Path) -> None:
+    agent = compile_agent([PAPER])
+    with PrologProcess(altered_reference) as process:
+        result = Comparator(agent, process).sampled(cycles=400, seed=3)
+    assert result.disagreements, "the altered tie-break went unnoticed"
+    engine = Deliberator(agent)
+    for d in result.disagreements:
+        assert d.parts == ("selected",)
+        # the reported percept is one where rules tie at the top importance: exactly the
+        # situations the alteration changes
+        answer = engine.deliberate(list(d.percept), d.running)
+        assert answer.selected is not None and answer.reaction is None
+        top = {a.rule for a in answer.applicable if a.importance == answer.selected.importance}
+        assert len(top) >= 2
+        assert d.engine.deliberation.selected == answer.selected
+        assert d.reference.deliberation.selected is not None
+        assert d.reference.deliberation.selected.rule == max(top)
+
+
+def test_compare_cli_reports_a_disagreement(bdi, altered_reference: Path) -> None:
+    altered = ["--reference", str(altered_reference)]
+    run = bdi("compare", PAPER, "--cycles", "300", "--seed", "3", *altered)
+    assert run.code == 1, run.err
+    assert re.search(r"cycle \d+: the engines disagree on selected", run.out)
+    assert "  percept: " in run.out and "ASP engine" in run.out
+    assert re.search(rf"{re.escape(PAPER)}: 300 cycles, [1-9]\d* disagreements$", run.out)
+    run = bdi("compare", PAPER, "--cycles", "300", "--seed", "3", "--format", "json", *altered)
+    report = json.loads(run.out)
+    assert report["cycles"] == 300 and report["disagreements"] == len(report["details"]) > 0
+    detail = report["details"][0]
+    assert set(detail) >= {"cycle", "percept", "running", "engine", "reference"}
+    assert detail["engine"]["selected"] != detail["reference"]["selected"]
+
+
+def test_compare_cli_agreement_and_percept_files(bdi) -> None:
+    run = bdi("compare", PAPER, "--cycles", "200")
+    assert (run.code, run.out.strip()) == (0, f"{PAPER}: 200 cycles, 0 disagreements")
+    run = bdi("compare", PAPER, "--percepts", EXAMPLE1, EXAMPLE1, "--format", "json")
+    assert run.code == 0 and json.loads(run.out) == {"cycles": 2, "disagreements": 0,
+                                                     "details": []}
+
+
+@pytest.mark.parametrize(("name", "text", "pattern"), [
+    ("negation through a cycle", "#external u.\np :- u, not q.\nq :- not p.\n",
+     r"AGENT:2:9: error: negation through a cycle"),
+    ("unsafe negation", "#external u(X) : X = 1..2.\np :- not u(X).\n",
+     r"AGENT:2:3: error: unsafe variable X|AGENT:2:\d+: error: unsafe variable X"),
+])
+def test_compare_refuses_what_it_cannot_compare(bdi, write, name, text, pattern) -> None:
+    path = write(text)
+    run = bdi("compare", path, "--cycles", "5")
+    assert run.code == 2
+    assert re.search(pattern.replace("AGENT", re.escape(path)), run.err), run.err
+
+
+def test_exhaustive_refuses_beyond_the_limit_with_the_count(bdi) -> None:
+    run = bdi("compare", PAPER, "--exhaustive")
+    assert run.code == 2
+    assert "13,762,560 cycles (655,360 admissible percepts, each under 21 running plans" in run.err
+
+
+def test_exhaustive_is_a_proof_for_a_small_agent(bdi, write) -> None:
+    path = write("#external u.\n#external v.\ndesire(d, 1) :- u.\nintention(d, a) :- v.\n"
+                 "intention(d, b) :- running(a).\nreaction(c) :- u, v, running(b).\n")
+    run = bdi("compare", path, "--exhaustive", "--format", "json")
+    assert run.code == 0, run.err
+    # 4 percepts times 4 running plans (none, a, b, c)
+    assert json.loads(run.out)["cycles"] == 16
+
+
+def test_percepts_outside_the_domain_are_bad_input(bdi, write) -> None:
+    agent = write("#external u.\n")
+    percept = write("w.\n", "percept.lp")
+    run = bdi("compare", agent, "--percepts", percept)
+    assert run.code == 2 and f"{percept}:1:1: error: w is not a sensed atom" in run.err
+
+
+def test_one_process_serves_many_agents(prolog: PrologProcess, write) -> None:
+    first = prolog.load(compile_agent([write("#external u.\ndesire(d, 1) :- u.\n"
+                                             "intention(d, a) :- u.\n", "one.lp")]))
+    second = prolog.load(compile_agent([write("#external u.\ndesire(d, 2) :- u.\n"
+                                              "intention(d, b) :- u.\n", "two.lp")]))
+    assert first.module != second.module
+    sel1 = first.deliberate(atoms("u."), None).selected
+    sel2 = second.deliberate(atoms("u."), None).selected
+    assert sel1 is not None and sel2 is not None
+    assert (str(sel1.plan), str(sel2.plan)) == ("a", "b")
