@@ -8,7 +8,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: setup test match compare lint clean
+.PHONY: setup test check match compare lint clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -26,9 +26,16 @@ swipl-installed:
 ## setup: create .venv, install the package and SWI-Prolog
 setup: $(STAMP) swipl-installed
 
-## test: the whole test suite
-test: setup
+## test: `make check`, then the whole test suite
+test: setup check
 	$(BIN)/python -m pytest
+
+## check: `bdi check` on every agent shipped in asp/ (errors fail; warnings are explained
+## in the agents' comments)
+check: setup
+	@for agent in $$($(BIN)/python -m bdi.paths agents); do \
+	  echo "bdi check $$agent"; $(BIN)/bdi check $$agent || exit $$?; \
+	done
 
 ## match: until the match lands (issue 6), run the paper's Example 1 through the engine
 match: setup

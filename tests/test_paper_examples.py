@@ -6,6 +6,7 @@ import json
 
 import clingo
 
+from bdi import paths
 from bdi.compiler import Selection, compile_agent
 from bdi.engine import Deliberator
 from bdi.percepts import read_percept
@@ -76,3 +77,13 @@ def test_bdi_decide_prints_example_7(bdi) -> None:
     }
     # the exact spacing of the contract: one JSON object per line, json's default separators
     assert line.startswith('{"cycle": 1, "reaction": null, "justified": [{"desire": "attack"')
+
+
+def test_documented_output_is_what_decide_prints(bdi, monkeypatch) -> None:
+    """The example output in the README and in specs/language.md is the command's output."""
+    monkeypatch.chdir(paths.ROOT)
+    run = bdi("decide", "asp/examples/paper.lp", "--percept", "asp/examples/percepts/example1.lp")
+    assert run.code == 0
+    for doc in ("README.md", "specs/language.md"):
+        text = (paths.ROOT / doc).read_text()
+        assert run.out.strip() in text, f"{doc} shows an outdated `bdi decide` output"

@@ -2,6 +2,16 @@
 % The agent of the paper's Examples 2, 4 and 6 (Gottifredi et al. 2010, sec. 4),
 % written in the rule language. The sketches in the paper have typos and gaps;
 % every fix made here is listed, with its reason, in specs/paper-examples.md.
+%
+% `bdi check` finds no errors and three warnings, all true of the paper's sketch
+% and kept on purpose, so that the agent stays the paper's:
+% - idle-percept: with nobody perceived (or no ball holder) no desire is
+%   justified and nothing is selected; the running plan then goes on (sec. 4.4).
+% - unreachable-desire-intention, attack: with the ball and losing, but our own
+%   position not perceived, neither shoot nor dribbleTo (which need pos/3 of me)
+%   nor goto (which needs a teammate's position) applies.
+% - unreachable-desire-intention, defend: an opponent has the ball and no
+%   teammate's position is perceived, so there is no defensiveZone to go to.
 % =============================================================================
 
 % ---- The field (strict information) ----------------------------------------

@@ -12,10 +12,13 @@ from pathlib import Path
 
 import clingo
 
+from .check import PLAN_LIBRARY, check_agent
+from .check import json_report as check_json
+from .check import text_report as check_text
 from .compare import Comparator, compare_generated, json_report, text_report
 from .compiler import DEFAULT_SELECTION, Selection, compile_agent
 from .engine import Deliberator, PerceptError
-from .errors import BdiError
+from .errors import BdiError, Severity
 from .percepts import explain_percept_error, read_percepts
 from .reference import REFERENCE_PL, PrologError, PrologProcess
 from .report import cycle_json
@@ -116,6 +119,16 @@ def cmd_compare(args: argparse.Namespace) -> int:
     return EXIT_FINDINGS if result.disagreements else EXIT_OK
 
 
+def cmd_check(args: argparse.Namespace) -> int:
+    findings = check_agent(args.agent, Path(args.plans), args.allow_scripts)
+    if args.format == "json":
+        print(json.dumps(check_json(findings)))
+    else:
+        print(check_text(findings))
+    errors = any(f.severity == Severity.ERROR for f in findings)
+    return EXIT_FINDINGS if errors else EXIT_OK
+
+
 def _print_warnings(warnings: Sequence[object]) -> None:
     for w in warnings:
         print(w.render(), file=sys.stderr)  # type: ignore[attr-defined]
@@ -136,6 +149,16 @@ def build_parser() -> argparse.ArgumentParser:
     _add_agent_arguments(p)
     p.add_argument("-o", "--output", metavar="OUT.lp", help="output file (default: stdout)")
     p.set_defaults(run=cmd_compile)
+
+    p = sub.add_parser("check", help="prove properties of a rule base over every admissible "
+                                     "percept; witnesses for what fails")
+    p.add_argument("agent", nargs="+", metavar="AGENT.lp", help="the agent's files, in rule order")
+    p.add_argument("--format", choices=["text", "json"], default="text")
+    p.add_argument("--plans", default=str(PLAN_LIBRARY), metavar="PLANS.lp",
+                   help="the plan library, plan(Name, Arity) facts (default: asp/plans.lp)")
+    p.add_argument("--allow-scripts", action="store_true",
+                   help="let #script blocks in the agent's files run (refused by default)")
+    p.set_defaults(run=cmd_check)
 
     p = sub.add_parser("compare", help="run the ASP engine and the Prolog reference side by side")
     p.add_argument("agent", nargs="*", metavar="AGENT.lp", help="the agent's files, in rule order")

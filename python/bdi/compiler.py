@@ -108,7 +108,8 @@ class CompiledAgent:
 
     @property
     def encoding_files(self) -> list[Path]:
-        return [paths.ENGINE_ENTRY, paths.selection_file(self.selection.value)]
+        return [paths.ENGINE_ENTRY, paths.selection_file(self.selection.value),
+                paths.ENGINE_OUTPUT]
 
     def load(self, control: clingo.Control) -> None:
         """Add the rewritten agent and the encoding to a Control (not yet grounded)."""

@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 import clingo
 
 from .compiler import CompiledAgent
-from .errors import BdiError, Diagnostic, error, parse_clingo_message, warning
+from .errors import BdiError, Diagnostic, Location, error, parse_clingo_message, warning
 from .language import INTERNAL_PREFIX, RUNNING
 
 Symbol = clingo.Symbol
@@ -174,16 +174,20 @@ def read_model(symbols: Iterable[Symbol], beliefs: tuple[Symbol, ...] | None = N
                         tuple(violations), beliefs)
 
 
-class _Messages:
+class GroundingMessages:
     """Collects clingo's messages while grounding, to report them at the user's locations."""
 
     def __init__(self) -> None:
         self.errors: list[Diagnostic] = []
         self.warnings: list[Diagnostic] = []
+        #: where the rules with unsafe variables start (the checker leaves them out)
+        self.rule_locations: list[Location] = []
 
     def __call__(self, code: clingo.MessageCode, message: str) -> None:
         msg = parse_clingo_message(message)
         if msg.severity == "error" and msg.text.startswith("unsafe variables in"):
+            if msg.location is not None:
+                self.rule_locations.append(msg.location)
             for where, note in msg.notes:
                 var = note.split("'")[1] if "'" in note else note
                 self.errors.append(error(
@@ -211,7 +215,7 @@ class _Messages:
 def ground(agent: CompiledAgent, extra: str = "",
            arguments: Iterable[str] = ()) -> tuple[clingo.Control, list[Diagnostic]]:
     """A Control holding the agent, grounded; bad input raises BdiError at the user's location."""
-    messages = _Messages()
+    messages = GroundingMessages()
     control = clingo.Control(list(arguments), logger=messages, message_limit=1000)
     agent.load(control)
     if extra:

@@ -635,18 +635,19 @@ def stratification(program: AgentProgram) -> list[Diagnostic]:
             strongconnect(v)
     found: list[Diagnostic] = []
     for comp in components:
-        for head in sorted(comp):
-            for target, positive, where in edges.get(head, []):
-                if not positive and target in comp:
-                    cycle = _cycle(edges, target, head, comp)
-                    path = " -> ".join(f"{n}/{a}" for n, a in [head, *cycle])
-                    found.append(error(
-                        "unstratified",
-                        f"negation through a cycle: {path} (the negative step is "
-                        f"{head[0]}/{head[1]} -> not {target[0]}/{target[1]}); the belief base "
-                        "must be stratified to have exactly one stable model",
-                        where,
-                    ))
+        negative = sorted((where, head, target) for head in comp
+                          for target, positive, where in edges.get(head, [])
+                          if not positive and target in comp)
+        for where, head, target in negative[:1]:  # one finding per cycle, at its first `not`
+            cycle = _cycle(edges, target, head, comp)
+            path = " -> ".join(f"{n}/{a}" for n, a in [head, *cycle])
+            found.append(error(
+                "unstratified",
+                f"negation through a cycle: {path} (the negative step is "
+                f"{head[0]}/{head[1]} -> not {target[0]}/{target[1]}); the belief base "
+                "must be stratified to have exactly one stable model",
+                where,
+            ))
     return found
 
 
@@ -681,4 +682,7 @@ def read_agent(files: Sequence[str], allow_scripts: bool = False) -> AgentProgra
     classifier.program.diagnostics.extend(parsed.diagnostics)
     for stmt in parsed.statements:
         classifier.statement(stmt)
+    scripts = [d for d in classifier.program.diagnostics if d.code == "script"]
+    if scripts:  # refused before anything else: nothing of such a file is loaded
+        raise BdiError(scripts)
     return classifier.finish()

@@ -8,6 +8,7 @@ ROOT = Path(__file__).resolve().parents[2]
 ASP_DIR = ROOT / "asp"
 ENGINE_DIR = ASP_DIR / "engine"
 ENGINE_ENTRY = ENGINE_DIR / "bdi.lp"
+ENGINE_OUTPUT = ENGINE_DIR / "show.lp"
 EXAMPLES_DIR = ASP_DIR / "examples"
 TEAMS_DIR = ASP_DIR / "teams"
 

@@ -20,7 +20,7 @@ from .errors import BdiError, error
 from .language import AgentProgram
 
 
-def _choice_over(decl: ast.AST) -> ast.AST:
+def choice_over(decl: ast.AST) -> ast.AST:
     """``#external a : cond.``  ->  ``{ a : cond }.``"""
     loc = decl.location
     element = ast.ConditionalLiteral(loc, ast.Literal(loc, ast.Sign.NoSign, decl.atom),
@@ -42,7 +42,7 @@ class PerceptSpace:
             for stmt in self.program.directives:
                 builder.add(stmt)
             for decl in self.program.sensed:
-                builder.add(_choice_over(decl.node))
+                builder.add(choice_over(decl.node))
             for rule in self.program.beliefs:
                 builder.add(rule.node)
             for c in self.program.constraints:
