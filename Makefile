@@ -8,7 +8,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: setup test check match compare lint clean
+.PHONY: setup test check match compare bench lint clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -50,6 +50,11 @@ compare: setup
 	  $(BIN)/bdi compare $$agent --cycles 1000 || exit $$?; \
 	done
 	$(BIN)/bdi compare --generated 500 --cycles 10
+
+## bench: the benchmarks (for now: the world's speed and the two selection encodings)
+bench: setup
+	$(BIN)/python -m soccersim.bench
+	$(BIN)/python -m bdi.bench.selection
 
 ## lint: ruff and mypy (installs the lint extras)
 lint: setup

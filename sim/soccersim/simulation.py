@@ -1,0 +1,80 @@
+"""A match without minds: the world, the referee, the command server and the vision server,
+advanced one vision frame at a time. Agents (or tests, or a recorded log) are the body's users:
+they read packets and send basic actions through the command server, nothing else.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .actions import BasicAction
+from .command import CommandServer
+from .config import WorldConfig
+from .packets import VisionPacket
+from .referee import Event, Referee
+from .vision import VisionServer
+from .world import World
+
+
+@dataclass(frozen=True)
+class Frame:
+    """What one vision frame brought: the packet published (None if lost or still delayed)
+    and what the referee saw happen."""
+
+    index: int
+    time: float
+    packet: VisionPacket | None
+    events: tuple[Event, ...]
+
+
+class Simulation:
+    """A seeded, deterministic match clock: the same seed and the same commands give the same
+    match, frame for frame."""
+
+    def __init__(self, config: WorldConfig | None = None, seed: int = 0) -> None:
+        self.config = config or WorldConfig()
+        command_seed, vision_seed = np.random.SeedSequence(seed).spawn(2)
+        self.world = World(self.config)
+        self.commands = CommandServer(self.world, self.config.command,
+                                      np.random.default_rng(command_seed))
+        self.vision = VisionServer(self.config.vision, np.random.default_rng(vision_seed))
+        self.referee = Referee(self.world, self.config.match, on_restart=self.commands.reset)
+        self.frame = 0
+        self.start_events = tuple(self.referee.start())
+
+    @property
+    def finished(self) -> bool:
+        return self.referee.finished
+
+    def send(self, team: str, number: int, action: BasicAction) -> None:
+        """The only way to move a robot: a basic action through the command server."""
+        self.commands.send(team, number, action)
+
+    def step_frame(self) -> Frame:
+        """One vision frame: physics steps (commands delivered, the referee watching after
+        each), then the camera."""
+        events: list[Event] = []
+        for _ in range(self.config.substeps):
+            self._update_commands()
+            self._update_physics()
+            events += self._update_referee()
+            if self.referee.finished:
+                break
+        packet = self._update_vision()
+        frame = Frame(self.frame, self.world.time, packet, tuple(events))
+        self.frame += 1
+        return frame
+
+    def _update_commands(self) -> None:
+        self.commands.update(self.world.time)
+
+    def _update_physics(self) -> None:
+        self.world.step()
+
+    def _update_referee(self) -> list[Event]:
+        return self.referee.update(self.world.time)
+
+    def _update_vision(self) -> VisionPacket | None:
+        return self.vision.observe(self.frame, self.world.state())

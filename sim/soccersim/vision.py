@@ -1,0 +1,60 @@
+"""The vision server (the paper's Doraemon): packets at a fixed frame rate, with realism.
+
+Each frame it observes the true state and, after ``delay_frames`` frames, publishes what it saw
+with Gaussian noise on position, orientation and velocity; each object is missed with
+``miss_probability``, and a whole frame is lost with ``drop_probability``. All randomness comes
+from the generator it is given, so a seed fixes every packet.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+
+import numpy as np
+
+from .config import VisionConfig
+from .packets import BallDetection, RobotDetection, VisionPacket
+from .world import WorldState, wrap_angle
+
+
+class VisionServer:
+    def __init__(self, config: VisionConfig, rng: np.random.Generator) -> None:
+        self.config = config
+        self.rng = rng
+        self._seen: deque[VisionPacket | None] = deque()
+        self.frames = 0
+        self.dropped = 0
+        self.missed = 0
+
+    def observe(self, frame: int, state: WorldState) -> VisionPacket | None:
+        """Take this frame's image; return the packet published now (delayed), if any."""
+        cfg, rng = self.config, self.rng
+        n = 1 + len(state.robots)
+        noise = rng.normal(0.0, 1.0, size=(n, 6))
+        missed = rng.random(n) < cfg.miss_probability
+        dropped = rng.random() < cfg.drop_probability
+        pos, ang, vel = cfg.position_noise, cfg.angle_noise, cfg.velocity_noise
+        b = state.ball
+        ball = None
+        if not missed[0]:
+            e = noise[0]
+            ball = BallDetection(b.x + pos * e[0], b.y + pos * e[1], b.vx + vel * e[3],
+                                 b.vy + vel * e[4])
+        robots = []
+        for i, r in enumerate(state.robots, 1):
+            if missed[i]:
+                continue
+            p, e = r.pose, noise[i]
+            robots.append(RobotDetection(
+                r.team, r.number, p.x + pos * e[0], p.y + pos * e[1],
+                wrap_angle(p.theta + ang * e[2]), p.vx + vel * e[3], p.vy + vel * e[4],
+                p.omega + vel * e[5]))
+        self.frames += 1
+        self.missed += int(missed.sum())
+        packet = None if dropped else VisionPacket(frame, state.time, ball, tuple(robots))
+        if dropped:
+            self.dropped += 1
+        self._seen.append(packet)
+        if len(self._seen) <= cfg.delay_frames:
+            return None  # nothing published yet: the first images are still in the pipeline
+        return self._seen.popleft()
