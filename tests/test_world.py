@@ -112,7 +112,7 @@ def test_a_shot_scores_and_the_referee_restarts() -> None:
     assert sim.referee.score == {BLUE: 1, YELLOW: 0}
     ball = sim.world.ball_state()
     assert (ball.x, ball.y, ball.vx) == (0.0, 0.0, 0.0)
-    kicker = sim.world.robots[(YELLOW, 3)].state().pose
+    kicker = sim.world.robots[(YELLOW, 1)].state().pose
     assert kicker.x == pytest.approx(0.15) and kicker.theta == pytest.approx(math.pi)
 
 
@@ -144,21 +144,22 @@ def test_a_stuck_ball_is_restarted() -> None:
 
 
 def _drive(sim: Simulation, seconds: float, every_frame: int = 1, per_frame: int = 1) -> None:
+    """Commands for blue 2 (a defender, far from the ball); it turns in place, going nowhere."""
     for frame in range(round(seconds * sim.config.vision.fps)):
         if frame % every_frame == 0:
             for _ in range(per_frame):
-                sim.send(BLUE, 1, forward(0.2))
+                sim.send(BLUE, 2, rotate_ccw(0.1))
         sim.step_frame()
 
 
 def test_command_rate_limit_drops_and_counts_the_excess() -> None:
     sim = Simulation(CLEAN.with_(command=CommandConfig(max_rate=10.0, latency=0.0)), seed=0)
     _drive(sim, 2.0, per_frame=2)  # 60 commands a second offered
-    c = sim.commands.links[(BLUE, 1)].counters
+    c = sim.commands.links[(BLUE, 2)].counters
     assert c.sent == 120
     assert c.transmitted == 20  # ten a second
-    assert c.dropped == c.sent - c.transmitted - (1 if sim.commands.links[(BLUE, 1)].waiting
-                                                  else 0)
+    assert c.dropped == c.sent - c.transmitted - c.cancelled - (
+        1 if sim.commands.links[(BLUE, 2)].waiting else 0)
     assert c.delivered == c.transmitted
 
 
@@ -177,11 +178,11 @@ def test_command_latency_delays_the_robot() -> None:
 def test_command_loss_has_the_configured_rate(loss: float) -> None:
     sim = Simulation(CLEAN.with_(command=CommandConfig(loss=loss, watchdog=10.0)), seed=3)
     _drive(sim, 60.0, every_frame=3)  # ten a second: all transmitted
-    c = sim.commands.links[(BLUE, 1)].counters
+    c = sim.commands.links[(BLUE, 2)].counters
     assert c.transmitted == 600
     # binomial: within four standard deviations
     assert abs(c.lost - loss * 600) <= 4 * math.sqrt(600 * loss * (1 - loss)) + 1e-9
-    assert c.delivered == c.transmitted - c.lost
+    assert c.delivered == c.transmitted - c.lost - c.cancelled
 
 
 def test_watchdog_stops_a_robot_that_hears_nothing() -> None:
@@ -200,7 +201,7 @@ def test_watchdog_stops_a_robot_that_hears_nothing() -> None:
 def test_watchdog_quiet_while_commands_flow() -> None:
     sim = Simulation(CLEAN.with_(command=CommandConfig(watchdog=0.5)), seed=0)
     _drive(sim, 3.0, every_frame=6)  # every 0.2 s
-    assert sim.commands.links[(BLUE, 1)].counters.watchdog_stops == 0
+    assert sim.commands.links[(BLUE, 2)].counters.watchdog_stops == 0
 
 
 # --------------------------------------------------------------------------- the camera
@@ -211,13 +212,13 @@ def test_vision_noise_has_the_configured_statistics() -> None:
                           miss_probability=0.1, drop_probability=0.05, delay_frames=0)
     sim = Simulation(CLEAN.with_(vision=vision), seed=7)
     dx, dth, frames, dropped, seen = [], [], 3000, 0, 0
-    truth = sim.world.robots[(BLUE, 1)].state().pose  # robots stand still
+    truth = sim.world.robots[(BLUE, 2)].state().pose  # a defender: it stands still
     for _ in range(frames):
         packet = sim.step_frame().packet
         if packet is None:
             dropped += 1
             continue
-        r = packet.robot(BLUE, 1)
+        r = packet.robot(BLUE, 2)
         if r is not None:
             seen += 1
             dx.append(r.x - truth.x)

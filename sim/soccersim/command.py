@@ -26,6 +26,7 @@ class LinkCounters:
     dropped: int = 0  # replaced in the waiting slot by a newer command
     lost: int = 0  # transmitted but never received
     delivered: int = 0  # received by the robot
+    cancelled: int = 0  # waiting or in flight at a restart, and forgotten
     watchdog_stops: int = 0  # times the robot stopped for lack of commands
 
     def add(self, other: LinkCounters) -> None:
@@ -92,6 +93,7 @@ class CommandServer:
     def reset(self, now: float) -> None:
         """At a restart: forget waiting and in-flight commands; the watchdog starts afresh."""
         for link in self.links.values():
+            link.counters.cancelled += len(link.in_flight) + (link.waiting is not None)
             link.waiting = None
             link.in_flight.clear()
             link.last_heard = now

@@ -55,10 +55,10 @@ class RobotConfig:
     wheel_base: float = 0.12  # distance between the wheels
     max_wheel_speed: float = 0.6  # m/s, bounded (geared Lego motors: about half a metre a second)
     max_wheel_acceleration: float = 2.0  # m/s^2 per wheel
-    drive_force: float = 12.0  # N: the most the wheels' grip can push or brake the robot
-    turn_torque: float = 0.6  # N m: the most the wheels' grip can turn the robot
+    drive_force: float = 5.0  # N: the wheels' grip (rubber on felt, mu about 0.85 x m g)
+    turn_torque: float = 0.3  # N m: the most the wheels' grip can turn the robot
     elasticity: float = 0.2
-    friction: float = 0.6
+    friction: float = 0.2  # plastic bumpers: robots in contact slide past each other
 
 
 @dataclass(frozen=True)

@@ -31,23 +31,23 @@ def other(team: str) -> str:
 
 def formation(field: FieldConfig, team: str, players: int, kicking_off: bool,
               ) -> list[tuple[float, float, float]]:
-    """Kick-off places (x, y, theta) of a team's players, number 0 the goalkeeper, each in the
-    team's own half and, unless kicking off, outside the centre circle."""
+    """Kick-off places (x, y, theta) of a team's players, each in the team's own half and,
+    unless kicking off, outside the centre circle: number 0 the goalkeeper in front of its
+    goal, number 1 the striker at the centre (behind the ball when kicking off), the others
+    defenders, left then right."""
     hl, hw = field.half_length, field.half_width
     side = -attack_direction(team)  # the team's own half is on this side of x = 0
     facing = 0.0 if team == BLUE else math.pi
-    spots = [(hl - 0.12, 0.0)]  # the goalkeeper, in front of its goal
-    field_players = players - 1
-    if field_players >= 3:
-        spots += [(0.55 * hl, 0.45 * hw), (0.55 * hl, -0.45 * hw)]
-    elif field_players == 2:
-        spots += [(0.55 * hl, 0.0)]
     striker = 0.15 if kicking_off else field.centre_radius + 0.10
-    if field_players >= 1:
-        spots.append((striker, 0.0))
+    spots = [(hl - 0.12, 0.0), (striker, 0.0)]
+    defenders = players - 2
+    if defenders == 1:
+        spots.append((0.55 * hl, 0.0))
+    elif defenders >= 2:
+        spots += [(0.55 * hl, 0.45 * hw), (0.55 * hl, -0.45 * hw)]
     while len(spots) < players:  # more than four players: a line in front of the keeper
         spots.append((0.75 * hl, (len(spots) % 2 * 2 - 1) * 0.3 * hw))
-    return [(side * x, y, facing) for x, y in spots[:players]]
+    return [(side * x, y * -side, facing) for x, y in spots[:players]]
 
 
 class Referee:
@@ -95,8 +95,12 @@ class Referee:
         if abs(ball.x) > beyond and abs(ball.y) < field.goal_width / 2:
             scorer = BLUE if ball.x > 0 else YELLOW
             self.score[scorer] += 1
+            touch = self.world.last_touch
+            by = "" if touch is None else (
+                f", last touched by {touch[0]}/{touch[1]} (own side)" if touch[0] != scorer
+                else f", by {touch[0]}/{touch[1]}")
             goal = Event(now, "goal", scorer,
-                         f"{self.score[BLUE]}-{self.score[YELLOW]} (blue-yellow)")
+                         f"{self.score[BLUE]}-{self.score[YELLOW]} (blue-yellow){by}")
             self.events.append(goal)
             events += [goal, self._kickoff(now, other(scorer), "after a goal")]
         elif now - self.half_start >= self.config.half_seconds:

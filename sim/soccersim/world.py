@@ -95,6 +95,7 @@ class Robot:
             shape.elasticity = cfg.elasticity
             shape.friction = cfg.friction
             shape.collision_type = ROBOT_TYPE
+            world.shape_owner[shape] = (team, number)
         self.floor = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
         self.grip = pymunk.PivotJoint(self.floor, self.body, (0, 0), (0, 0))
         self.grip.max_bias = 0
@@ -158,12 +159,22 @@ class World:
         self.space.iterations = self.config.physics.iterations
         self.time = 0.0
         self.steps = 0
+        self.shape_owner: dict[pymunk.Shape, tuple[str, int]] = {}
+        #: the robot that touched the ball last (team, number), for the referee
+        self.last_touch: tuple[str, int] | None = None
         self._build_walls()
         self._build_ball()
         self.robots: dict[tuple[str, int], Robot] = {
             (team, n): Robot(self, team, n)
             for team in TEAMS for n in range(self.config.match.players)
         }
+        self.space.on_collision(BALL_TYPE, ROBOT_TYPE, begin=self._ball_touched)
+
+    def _ball_touched(self, arbiter: pymunk.Arbiter, space: pymunk.Space, data: Any) -> None:
+        for shape in arbiter.shapes:
+            owner = self.shape_owner.get(shape)
+            if owner is not None:
+                self.last_touch = owner
 
     # -- construction
     def _build_walls(self) -> None:
@@ -222,6 +233,7 @@ class World:
 
     # -- placing things (referee, tests)
     def place_ball(self, x: float, y: float, vx: float = 0.0, vy: float = 0.0) -> None:
+        self.last_touch = None
         self.ball.position = (x, y)
         self.ball.velocity = (vx, vy)
         self.ball.angular_velocity = 0
