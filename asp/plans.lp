@@ -15,3 +15,5 @@ plan(kick, 0).       % kick the ball straight ahead
 plan(dribbleTo, 2).  % carry the ball to a zone: dribbleTo(Zone, Lane)
 plan(clear, 0).      % clear the ball out of the defensive zone
 plan(shoot, 0).      % shoot at the opponent goal
+plan(guard, 0).      % the goalkeeper keeps between the ball and the goal
+plan(mark, 1).       % stand between an opponent and our goal: mark(Robot)

@@ -1,0 +1,64 @@
+% =============================================================================
+% The sensorial sub-layer's interface (section 3.2 of the paper; specs/sensorial.md).
+%
+% Every cycle the executive layer turns the latest vision packet (and the
+% referee's score) into these atoms, for one agent. Names are relative to the
+% agent: `me`, its teammates t0..t3 (by shirt number; t0 is the goalkeeper) and
+% the opponents o0..o3; the field is seen in the team's own frame, attacking
+% toward the opponent penalty area, `left` to the left of that direction.
+% A team agent includes this file and asp/teams/common/field.lp.
+% =============================================================================
+
+% ---- Basic information (coordinates, quantised) ------------------------------
+%* pos(Zone, Lane, Object): Object is in that zone band and lane. *%
+#external pos(Z, L, O) : zone(Z), lane(L), object(O).
+%* ballMoving(Dir): the ball rolls toward our goal (toUs) or theirs (toThem). *%
+#external ballMoving(D) : ballDirection(D).
+
+% ---- Inferred information (arithmetic over coordinates) ----------------------
+%* hasBall(R): robot R has the ball at its front. *%
+#external hasBall(R) : robot(R).
+%* closest(R): R is the robot closest to the ball, of either team. *%
+#external closest(R) : robot(R).
+%* closestMate(R): R is the robot of our team (me or a teammate) closest to it. *%
+#external closestMate(R) : ourRobot(R).
+%* ballDist(R, D): robot R is near (< 0.25 m), mid (< 0.7 m) or far from the ball. *%
+#external ballDist(R, D) : robot(R), distance(D).
+%* pathBlocked(T): a robot stands on the straight way from me to T. *%
+#external pathBlocked(T) : target(T).
+%* Our score against theirs. *%
+#external losing.
+#external winning.
+#external tied.
+
+% ---- Sensorial failure ---------------------------------------------------------
+%* stale(O): O was not seen lately; its estimate is kept, but is old. *%
+#external stale(O) : object(O).
+%* lost(O): O has not been seen for too long; nothing else is said about it. *%
+#external lost(O) : object(O).
+
+% ---- Admissible perceptions ----------------------------------------------------
+%* seen(O): O's position is perceived (a belief the constraints below use). *%
+seen(O) :- pos(_, _, O).
+
+% One place per object; what is said of a robot and the ball needs both seen.
+:- pos(Z, L, O), pos(Z2, L2, O), (Z, L) != (Z2, L2).
+:- hasBall(R), not seen(R).
+:- closest(R), not seen(R).
+:- closestMate(R), not seen(R).
+:- ballDist(R, _), not seen(R).
+:- hasBall(_), not seen(ball).
+:- closest(_), not seen(ball).
+:- ballDist(_, _), not seen(ball).
+:- ballMoving(_), not seen(ball).
+:- pathBlocked(T), T != goal, not seen(T).
+:- hasBall(R), hasBall(S), R != S.
+:- closest(R), closest(S), R != S.
+:- closestMate(R), closestMate(S), R != S.
+:- ballDist(R, D), ballDist(R, E), D != E.
+:- ballMoving(D), ballMoving(E), D != E.
+:- lost(O), pos(_, _, O).
+:- lost(O), stale(O).
+:- losing, winning.
+:- losing, tied.
+:- winning, tied.
