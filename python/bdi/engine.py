@@ -262,6 +262,11 @@ class Deliberator:
     running: Symbol | None = None
     cycles: int = 0
     warnings: list[Diagnostic] = field(default_factory=list)
+    #: skip the solve when the percept and the running plan are those of the last cycle (the
+    #: stable model is then the same); off, every cycle solves
+    reuse_unchanged: bool = False
+    solved: int = 0
+    reused: int = 0
 
     def __post_init__(self) -> None:
         self.control, self.warnings = ground(self.agent)
@@ -281,6 +286,7 @@ class Deliberator:
         self.control.assign_external(clingo.Function("_report_inadmissible"), True)
         self._true: set[int] = set()
         self._running_literal: int | None = None
+        self._last: tuple[frozenset[Symbol], Symbol | None, Deliberation] | None = None
 
     # -- step 1
     def update_percept(self, percept: Iterable[Symbol], running: Symbol | None) -> None:
@@ -329,7 +335,20 @@ class Deliberator:
     # -- the whole cycle
     def cycle(self, percept: Iterable[Symbol]) -> Cycle:
         """Steps 1 to 6: deliberate, then send the selected plan unless it is already running."""
-        deliberation = self.deliberate(percept, self.running)
+        deliberation = None
+        if self.reuse_unchanged:
+            key = frozenset(percept)
+            last = self._last
+            if last is not None and last[0] == key and last[1] == self.running:
+                deliberation = last[2]
+                self.reused += 1
+            else:
+                deliberation = self.deliberate(key, self.running)
+                self._last = (key, self.running, deliberation)
+                self.solved += 1
+        else:
+            deliberation = self.deliberate(percept, self.running)
+            self.solved += 1
         self.cycles += 1
         selected = deliberation.selected
         sent = selected is not None and selected.plan != self.running

@@ -1,0 +1,121 @@
+"""Atomic actions for schematic plans: turn toward a point, drive to it on an arc, get behind
+the ball and push it somewhere. Each is decided afresh from the current estimates, every step.
+
+Everything is in the team's frame; the actions are the reactive layer's basic actions, which are
+relative to the robot (a rotation of the frame does not change them).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from soccersim.actions import STOP, BasicAction, arc, forward, rotate_ccw, rotate_cw
+
+from .geometry import Point, wrap
+from .sensorial import Seen
+
+CRUISE = 0.5  # m/s: the speed to travel at
+CAREFUL = 0.25  # m/s: when dribbling, or close to the target
+TURN = 0.25  # m/s per wheel when turning on the spot
+BALL_OFFSET = 0.105  # m from a robot's centre to the ball held between its prongs
+
+
+def _quantised(action: BasicAction) -> BasicAction:
+    """Round the action's numbers, so that tiny changes do not make a new command."""
+    return BasicAction(action.motion, round(action.speed, 2), round(action.radius, 2))
+
+
+def turn_toward(me: Seen, heading: float, speed: float = TURN) -> BasicAction:
+    """A turn on the spot, proportional to the heading error: the link carries ten commands a
+    second with some latency, so a faster turn overshoots."""
+    error = wrap(heading - me.theta)
+    s = max(0.04, min(speed, abs(error) * 0.09))
+    return _quantised(rotate_ccw(s) if error > 0 else rotate_cw(s))
+
+
+def drive_to(me: Seen, target: Point, speed: float = CRUISE, tolerance: float = 0.05,
+             ) -> tuple[BasicAction, bool]:
+    """An arc toward ``target`` (a turn on the spot when it is well off the heading), and
+    whether the robot is already within ``tolerance`` of it."""
+    delta = target - me.point
+    dist = delta.norm()
+    if dist < tolerance:
+        return STOP, True
+    error = wrap(delta.angle() - me.theta)
+    if abs(error) > 1.0:
+        return turn_toward(me, delta.angle()), False
+    v = min(speed, 0.15 + 1.2 * dist) * max(0.3, math.cos(error))
+    curvature = 2 * math.sin(error) / dist  # pure pursuit toward the target
+    if abs(curvature) < 0.2:
+        return _quantised(forward(v)), False
+    return _quantised(arc(v, 1 / curvature)), False
+
+
+def behind(ball: Point, aim: Point, distance: float) -> Point:
+    """The point ``distance`` behind the ball, on the line from ``aim`` through the ball."""
+    return ball - (aim - ball).unit().scale(distance)
+
+
+@dataclass(frozen=True)
+class Bounds:
+    """The part of the field a robot's centre can reach (half a robot inside the walls)."""
+
+    half_length: float
+    half_width: float
+    margin: float = 0.13  # the far corner of a prong, so the robot can still turn
+
+    def clamp(self, p: Point) -> Point:
+        hl, hw = self.half_length - self.margin, self.half_width - self.margin
+        return Point(max(-hl, min(hl, p.x)), max(-hw, min(hw, p.y)))
+
+    def inside(self, p: Point) -> bool:
+        return self.clamp(p) == p
+
+
+def wall_aim(ball: Point, aim: Point, bounds: Bounds) -> Point:
+    """Near a side wall the robot cannot get behind the ball on the line to the aim: push it
+    along the wall instead, toward the aim's end of the field."""
+    if bounds.half_width - abs(ball.y) > 0.16:
+        return aim
+    ahead = 1.0 if aim.x >= ball.x else -1.0
+    return Point(ball.x + ahead * 0.6, ball.y)
+
+
+def push_toward(me: Seen, ball: Point, aim: Point, speed: float, bounds: Bounds,
+                ) -> tuple[BasicAction, bool]:
+    """Get behind the ball as seen from ``aim`` and push it there; the flag says whether the
+    robot is pushing (behind the ball, facing the aim) this step.
+
+    Behind the ball: go to the spot just behind it, turn to the aim, drive through. Anywhere
+    else: first to a point beside and behind the ball (on the side with room), which puts the
+    robot behind it."""
+    aim = wall_aim(ball, aim, bounds)
+    u = (aim - ball).unit()
+    rel = me.point - ball
+    along, lateral = rel.dot(u), u.cross(rel)
+    ideal = behind(ball, aim, BALL_OFFSET + 0.05)
+    spot = bounds.clamp(ideal)
+    slack = 0.06 + (ideal - spot).norm()  # against a wall, push off-centre with a prong
+    if along < -0.05:
+        aligned = abs(wrap(u.angle() - me.theta)) < 0.5
+        if aligned and abs(lateral) < slack:
+            action, _ = drive_to(me, spot + u.scale(0.4), speed, tolerance=0.0)
+            return action, True
+        if (spot - me.point).norm() < 0.05:
+            return turn_toward(me, u.angle()), False
+        near = (spot - me.point).norm() < 0.25
+        action, _ = drive_to(me, spot, CAREFUL if near else CRUISE, tolerance=0.0)
+        return action, False
+    # not behind the ball: go round it, never through it (that would push it back)
+    normal = Point(-u.y, u.x)
+    first = 1.0 if lateral >= 0 else -1.0
+    for side in (first, -first):
+        waypoint = ball - u.scale(0.22) + normal.scale(0.18 * side)
+        if bounds.inside(waypoint):
+            break
+    if along > -0.02 and abs(lateral) < 0.2:
+        # in front of the ball, near the line: first step out to the side
+        waypoint = ball + normal.scale(0.24 * side) + u.scale(0.04)
+    action, _ = drive_to(me, bounds.clamp(waypoint), CRUISE, tolerance=0.0)
+    return action, False

@@ -1,0 +1,220 @@
+"""The sensorial sub-layer: vision packets in, one percept per agent out (specs/sensorial.md).
+
+A team keeps one world model, fed by the shared camera: the latest estimate of every object in
+the team's frame and when it was last seen. An object missing from a packet (or from a lost
+frame) keeps its last estimate, the ball moved on by its velocity, for ``lost_after`` seconds,
+marked ``stale`` once it is older than ``stale_after``; after that it is ``lost`` and nothing
+else is said about it.
+
+What is inferred by arithmetic over coordinates lives here (zones and lanes, who has the ball,
+who is closest, distances, blocked paths, the score state); what is inferred by rules over these
+facts lives in the agents' ``.lp`` files. The atoms are those asp/sensorial.lp declares.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable
+from dataclasses import dataclass
+
+import clingo
+
+from soccersim.config import FieldConfig
+from soccersim.packets import VisionPacket
+
+from .geometry import FieldGeometry, Point, direction, wrap
+
+Key = tuple[str, int]  # a robot: (team, shirt number)
+F = clingo.Function
+
+
+@dataclass(frozen=True)
+class SensorialConfig:
+    stale_after: float = 0.1  # s: older estimates are stale (the camera's delay is 1 frame)
+    lost_after: float = 1.0  # s: older estimates are dropped, the object is lost
+    possession_distance: float = 0.14  # m from a robot's centre to the ball, at its front
+    possession_bearing: float = 0.8  # rad either side of the robot's heading
+    near: float = 0.25  # m: ballDist near below this ...
+    mid: float = 0.70  # ... mid below this, far beyond
+    moving_speed: float = 0.15  # m/s along x for ballMoving
+    blocking_distance: float = 0.12  # m from the straight way for pathBlocked
+
+
+@dataclass
+class Estimate:
+    """An object's last known state, in the team's frame."""
+
+    x: float
+    y: float
+    theta: float
+    vx: float
+    vy: float
+    seen: float  # simulated time of the image it comes from
+
+    @property
+    def point(self) -> Point:
+        return Point(self.x, self.y)
+
+
+@dataclass(frozen=True)
+class Seen:
+    """An estimate as the agents use it now: where, and whether it is stale."""
+
+    point: Point
+    theta: float
+    velocity: Point
+    stale: bool
+
+
+class TeamView:
+    """The world model of one team: every object as its camera last saw it."""
+
+    def __init__(self, team: str, field: FieldConfig, players: int,
+                 config: SensorialConfig | None = None) -> None:
+        self.team = team
+        self.d = direction(team)
+        self.geometry = FieldGeometry(field)
+        self.config = config or SensorialConfig()
+        self.players = players
+        self.ball: Estimate | None = None
+        self.robots: dict[Key, Estimate] = {}
+        self.now = 0.0
+        self._names: dict[tuple[Key, int], clingo.Symbol] = {}
+
+    # -- the world model
+    def update(self, packet: VisionPacket | None, now: float) -> None:
+        """Take a packet (None for a lost frame) at time ``now``."""
+        self.now = now
+        if packet is None:
+            return
+        d = self.d
+        if packet.ball is not None:
+            b = packet.ball
+            self.ball = Estimate(d * b.x, d * b.y, 0.0, d * b.vx, d * b.vy, packet.timestamp)
+        for r in packet.robots:
+            theta = r.theta if d > 0 else wrap(r.theta + math.pi)
+            self.robots[(r.team, r.number)] = Estimate(d * r.x, d * r.y, theta, d * r.vx,
+                                                       d * r.vy, packet.timestamp)
+
+    def _seen(self, e: Estimate | None, rolling: bool) -> Seen | None:
+        if e is None:
+            return None
+        age = self.now - e.seen
+        if age > self.config.lost_after:
+            return None
+        point = e.point
+        if rolling and age > 0:  # the ball rolls on: where it should be now
+            point = Point(e.x + e.vx * age, e.y + e.vy * age)
+        return Seen(point, e.theta, Point(e.vx, e.vy), age > self.config.stale_after)
+
+    def seen_ball(self) -> Seen | None:
+        return self._seen(self.ball, rolling=True)
+
+    def seen_robot(self, key: Key) -> Seen | None:
+        return self._seen(self.robots.get(key), rolling=False)
+
+    def keys(self) -> list[Key]:
+        other = "yellow" if self.team == "blue" else "blue"
+        return [(t, n) for t in (self.team, other) for n in range(self.players)]
+
+    # -- names, relative to one agent
+    def name(self, key: Key, me: int) -> clingo.Symbol:
+        cached = self._names.get((key, me))
+        if cached is None:
+            team, number = key
+            mine = "me" if number == me else f"t{number}"
+            text = mine if team == self.team else f"o{number}"
+            cached = self._names[(key, me)] = F(text)
+        return cached
+
+    # -- the percept
+    def percept(self, me: int, ours: int, theirs: int) -> list[clingo.Symbol]:
+        """The sensed atoms of the agent with shirt number ``me`` (asp/sensorial.lp)."""
+        cfg, geo = self.config, self.geometry
+        atoms: list[clingo.Symbol] = []
+        zone, lane = geo.zone, geo.lane
+        ball = self.seen_ball()
+        robots = {key: self.seen_robot(key) for key in self.keys()}
+        ball_name = F("ball")
+        # where everything is, or that it is stale or lost
+        if ball is None:
+            atoms.append(F("lost", [ball_name]))
+        else:
+            atoms.append(F("pos", [F(zone(ball.point.x)), F(lane(ball.point.y)), ball_name]))
+            if ball.stale:
+                atoms.append(F("stale", [ball_name]))
+            if ball.velocity.x > cfg.moving_speed:
+                atoms.append(F("ballMoving", [F("toThem")]))
+            elif ball.velocity.x < -cfg.moving_speed:
+                atoms.append(F("ballMoving", [F("toUs")]))
+        for key, seen in robots.items():
+            name = self.name(key, me)
+            if seen is None:
+                atoms.append(F("lost", [name]))
+                continue
+            atoms.append(F("pos", [F(zone(seen.point.x)), F(lane(seen.point.y)), name]))
+            if seen.stale:
+                atoms.append(F("stale", [name]))
+        # the ball and the robots around it
+        if ball is not None:
+            distances = {key: (seen.point - ball.point).norm()
+                         for key, seen in robots.items() if seen is not None}
+            for key, dist in distances.items():
+                bucket = "near" if dist < cfg.near else "mid" if dist < cfg.mid else "far"
+                atoms.append(F("ballDist", [self.name(key, me), F(bucket)]))
+            holder = self._holder(robots, ball, distances)
+            if holder is not None:
+                atoms.append(F("hasBall", [self.name(holder, me)]))
+            if distances:
+                closest = min(distances, key=lambda k: (distances[k], k))
+                atoms.append(F("closest", [self.name(closest, me)]))
+                mates = {k: v for k, v in distances.items() if k[0] == self.team}
+                if mates:
+                    mate = min(mates, key=lambda k: (mates[k], k))
+                    atoms.append(F("closestMate", [self.name(mate, me)]))
+        # the straight ways from me
+        mine = robots.get((self.team, me))
+        if mine is not None:
+            targets: list[tuple[clingo.Symbol, Point, Key | None]] = [
+                (F("goal"), geo.their_goal(), None)]
+            if ball is not None:
+                targets.append((ball_name, ball.point, None))
+            for key, seen in robots.items():
+                if seen is not None and key[0] == self.team and key[1] != me:
+                    targets.append((self.name(key, me), seen.point, key))
+            for symbol, point, target_key in targets:
+                others = (s.point for k, s in robots.items()
+                          if s is not None and k != (self.team, me) and k != target_key)
+                if blocked(mine.point, point, others, cfg.blocking_distance):
+                    atoms.append(F("pathBlocked", [symbol]))
+        atoms.append(F("losing" if ours < theirs else "winning" if ours > theirs else "tied"))
+        return atoms
+
+    def _holder(self, robots: dict[Key, Seen | None], ball: Seen,
+                distances: dict[Key, float]) -> Key | None:
+        cfg = self.config
+        holders = []
+        for key, dist in distances.items():
+            seen = robots[key]
+            if seen is None or dist > cfg.possession_distance:
+                continue
+            bearing = wrap((ball.point - seen.point).angle() - seen.theta)
+            if abs(bearing) < cfg.possession_bearing:
+                holders.append((dist, key))
+        return min(holders)[1] if holders else None
+
+
+def blocked(start: Point, end: Point, others: Iterable[Point], margin: float) -> bool:
+    """Whether some point lies within ``margin`` of the segment start-end, between its ends
+    (ignoring the last ``margin`` before the end: the target itself stands there)."""
+    way = end - start
+    length = way.norm()
+    if length < 1e-6:
+        return False
+    u = way.scale(1 / length)
+    for p in others:
+        rel = p - start
+        along = rel.dot(u)
+        if 0.0 < along < length - margin and abs(u.cross(rel)) < margin:
+            return True
+    return False
