@@ -25,7 +25,7 @@ import clingo
 from clingo import ast
 
 from . import paths
-from .language import AgentProgram, global_variables, read_agent, variables_in
+from .language import AgentProgram, global_variables, location_of, read_agent, variables_in
 
 
 class Selection(StrEnum):
@@ -144,8 +144,7 @@ class CompiledAgent:
             "#program base.",
         ]
         for stmt in self.statements:
-            begin = stmt.location.begin
-            parts.append(f"% {begin.filename}:{begin.line}:{begin.column}")
+            parts.append(f"% {location_of(stmt)}")
             parts.append(str(stmt))
         for path in self.encoding_files:
             parts.append("")

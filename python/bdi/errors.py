@@ -7,10 +7,19 @@ and exits with code 2, never with a traceback.
 
 from __future__ import annotations
 
+import os
 import re
 from collections.abc import Iterable
 from dataclasses import dataclass
 from enum import StrEnum
+
+
+def display_path(path: str) -> str:
+    """A path as users should read it: files reached through ``#include "../x.lp"`` come out of
+    clingo as ``dir/../x.lp``; those are normalised, any other path is kept as given."""
+    if "/../" in path or "/./" in path:
+        return os.path.normpath(path)
+    return path
 
 
 @dataclass(frozen=True, order=True)
@@ -102,7 +111,8 @@ def parse_clingo_message(message: str) -> ClingoMessage:
     for line in lines[1:]:
         note = _CLINGO_MESSAGE.match(line)
         if note and note.group("severity") == "note":
-            loc = Location(note.group("path"), int(note.group("line")), int(note.group("col")))
+            loc = Location(display_path(note.group("path")), int(note.group("line")),
+                           int(note.group("col")))
             notes.append((loc, note.group("text")))
         elif line.strip():
             detail.append(line.strip())
@@ -112,7 +122,8 @@ def parse_clingo_message(message: str) -> ClingoMessage:
             if text.startswith(prefix):
                 text = text[len(prefix):]
         return ClingoMessage("error", text.strip(), None, tuple(notes), " ".join(detail))
-    location = Location(head.group("path"), int(head.group("line")), int(head.group("col")))
+    location = Location(display_path(head.group("path")), int(head.group("line")),
+                        int(head.group("col")))
     return ClingoMessage(
         head.group("severity"), head.group("text"), location, tuple(notes), " ".join(detail)
     )

@@ -24,7 +24,15 @@ from dataclasses import dataclass, field
 import clingo
 from clingo import ast
 
-from .errors import BdiError, Diagnostic, Location, error, parse_clingo_message, warning
+from .errors import (
+    BdiError,
+    Diagnostic,
+    Location,
+    display_path,
+    error,
+    parse_clingo_message,
+    warning,
+)
 from .sources import check_sources
 
 Signature = tuple[str, int]
@@ -38,7 +46,7 @@ INTERNAL_PREFIX = "_"
 
 def location_of(node: ast.AST) -> Location:
     begin = node.location.begin
-    return Location(begin.filename, begin.line, begin.column)
+    return Location(display_path(begin.filename), begin.line, begin.column)
 
 
 # --------------------------------------------------------------------------- rule records
