@@ -1,0 +1,32 @@
+% The paper team's striker: the intention rules of Example 6, and the desires to
+% score, to win the ball when it is the teammate nearest to it, and otherwise to
+% wait in support at the centre.
+#include "../common.lp".
+
+% ---- Desires -------------------------------------------------------------------
+% With the ball in their half and a clear way to goal: score.
+desire(score, 30) :- hasBall(me), pos(Z, _, me), attacking(Z), not pathBlocked(goal).
+% Contest every ball outside our half that none of us has; while the ball is in
+% our half the striker waits up the field for the defenders' long clearances.
+desire(getBall, 25) :- not ballInOurHalf, not weHaveBall, not lost(ball).
+% Attack with the ball whatever the score (the paper only attacks when losing).
+desire(attack, 12) :- hasBall(me).
+desire(attack, 10) :- hasBall(X), teamMate(X).
+desire(support, 2).
+
+% ---- Intentions (Example 6, then the team's) -----------------------------------
+intention(attack, shoot) :- hasBall(me), pos(opPenArea, Lane, me).
+intention(attack, pass(X)) :- hasBall(me), pathBlocked(goal), teamMate(X),
+                              pos(Z, _, X), attacking(Z), not pathBlocked(X).
+intention(attack, dribbleTo(opPenArea, Lane)) :- hasBall(me), pos(_, Lane, me).
+intention(attack, goto(Zone, Lane)) :- offensiveZone(Zone, Lane).
+intention(defend, goto(Zone, Lane)) :- defensiveZone(Zone, Lane).
+intention(score, shoot).
+intention(getBall, shoot).
+intention(support, goto(opArea, center)).
+intention(commit, shoot) :- running(shoot).
+intention(commit, clear) :- running(clear), ballInOurHalf.
+intention(commit, dribbleTo(Zone, Lane)) :- running(dribbleTo(Zone, Lane)).
+
+% ---- Reactive rule (Example 6) -------------------------------------------------
+reaction(clear) :- pos(myPenArea, X, me), hasBall(me).

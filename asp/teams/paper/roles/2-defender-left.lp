@@ -1,0 +1,9 @@
+% The left defender. Besides defending, it goes for the ball up the field (with
+% the striker, two of us contest the ball there), while the right defender
+% always stays back.
+#const myLane = left.
+#include "../defender.lp".
+
+desire(getBall, 22) :- not ballInOurHalf, not weHaveBall, not lost(ball).
+intention(getBall, shoot).
+intention(commit, shoot) :- running(shoot).

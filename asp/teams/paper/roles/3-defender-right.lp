@@ -1,0 +1,3 @@
+% The right defender: the last man, it never leaves our half.
+#const myLane = right.
+#include "../defender.lp".

@@ -1,0 +1,148 @@
+"""Agent-level tests, in the style of Jason's: a situation set directly in the world, then
+"within N cycles agent X selects plan P", "the robot reaches the ball", "the keeper blocks
+the shot". Perfect vision, seeded; the opponents are the baseline or statues that only guard
+their goal line (tests/fixtures/teams/statues)."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+
+import pytest
+
+from bdi import paths
+from bdi.check import read_plan_library
+from bdi.executive.plans import PLAN_TYPES
+from bdi.match import FrameReport, Match, MatchOptions
+from soccersim import BLUE, YELLOW
+from soccersim.config import WorldConfig, perfect_vision
+
+FIXTURES = paths.ROOT / "tests" / "fixtures" / "teams"
+STATUES = str(FIXTURES / "statues")
+# one role of the paper team among statues: tests/fixtures/teams/paper-<role>
+STRIKER, KEEPER, DEFENDERS = (str(FIXTURES / f"paper-{r}")
+                              for r in ("striker", "keeper", "defenders"))
+WORLD = WorldConfig().with_(vision=perfect_vision())
+
+
+def situation(yellow: str = STATUES, blue: str = "paper") -> Match:
+    """A match whose first kick-off has happened; tests then place the robots and the ball."""
+    return Match(MatchOptions(blue=blue, yellow=yellow, seed=3, world=WORLD,
+                              half_seconds=600.0, halves=1))
+
+
+def within(match: Match, cycles: int, happened: Callable[[FrameReport], bool]) -> int | None:
+    """Step until ``happened`` (returns the cycle it happened in), or None after ``cycles``."""
+    for cycle in range(1, cycles + 1):
+        if happened(match.step()):
+            return cycle
+    return None
+
+
+def selects(match: Match, team: str, number: int, plan: str) -> Callable[[FrameReport], bool]:
+    index = match.agents.index(match.agent(team, number))
+
+    def check(report: FrameReport) -> bool:
+        cycle = report.steps[index].cycle
+        selected = None if cycle is None else cycle.deliberation.selected
+        return selected is not None and str(selected.plan) == plan
+    return check
+
+
+def distance_to_ball(match: Match, team: str, number: int) -> float:
+    robot = match.sim.world.robots[(team, number)].state().pose
+    ball = match.sim.world.ball_state()
+    return math.hypot(robot.x - ball.x, robot.y - ball.y)
+
+
+def test_striker_goes_for_a_loose_ball_in_their_half() -> None:
+    m = situation(blue=STRIKER)  # the yellow statues stand at (0.68, +-0.42) and (1.2, -0.42)
+    m.place(BLUE, 1, -0.3, 0.2, 0.0)
+    m.place_ball(0.3, 0.0)
+    assert within(m, 5, selects(m, BLUE, 1, "shoot")) is not None
+    assert within(m, 150, lambda r: distance_to_ball(m, BLUE, 1) < 0.14) is not None
+
+
+def test_striker_waits_up_the_field_while_the_ball_is_in_our_half() -> None:
+    m = situation(blue=STRIKER)
+    m.place_ball(-0.8, -0.4)
+    assert within(m, 5, selects(m, BLUE, 1, "goto(opArea,center)")) is not None
+
+
+def test_striker_scores_against_statues() -> None:
+    m = situation(blue=STRIKER)
+    m.place(BLUE, 1, 0.1, 0.0, 0.0)
+    m.place_ball(0.35, 0.05)
+    assert within(m, 600, lambda r: any(e.kind == "goal" and e.team == BLUE
+                                        for e in r.events)) is not None
+
+
+def test_keeper_clears_the_ball_at_its_front() -> None:
+    m = situation(blue=KEEPER)
+    m.place(BLUE, 0, -1.15, 0.05, 0.0)
+    m.place_ball(-1.05, 0.05)
+    keeper = m.agents.index(m.agent(BLUE, 0))
+    assert within(m, 5, lambda r: (c := r.steps[keeper].cycle) is not None
+                  and c.deliberation.reaction is not None
+                  and str(c.deliberation.reaction.plan) == "clear") is not None
+    # the ball leaves our penalty area
+    assert within(m, 200, lambda r: m.sim.world.ball_state().x > -1.02) is not None
+
+
+@pytest.mark.parametrize("aim_y", [-0.15, 0.0, 0.12])
+def test_keeper_blocks_a_shot(aim_y: float) -> None:
+    m = situation(blue=KEEPER)
+    for n in (1, 2, 3):
+        m.place(BLUE, n, 0.5, 0.6 - 0.3 * n, 0.0)  # statues, far from the shot
+    start = (-0.5, 0.2)
+    dx, dy = -1.37 - start[0], aim_y - start[1]
+    speed = 1.1 / math.hypot(dx, dy)
+    m.place_ball(*start, dx * speed, dy * speed)
+    goal = within(m, 120, lambda r: any(e.kind == "goal" for e in r.events))
+    assert goal is None, "the keeper let the shot in"
+
+
+def test_defender_clears_a_ball_in_its_lane() -> None:
+    m = situation(blue=DEFENDERS)
+    m.place(BLUE, 2, -0.9, 0.3, 0.0)
+    m.place_ball(-0.75, 0.35)
+    assert within(m, 5, lambda r: selects(m, BLUE, 2, "clear")(r)
+                  or selects(m, BLUE, 2, "pass(t1)")(r)) is not None
+    # out of our two defensive bands
+    assert within(m, 300, lambda r: m.sim.world.ball_state().x > -0.35) is not None
+
+
+def test_defender_marks_the_opponent_with_the_ball() -> None:
+    m = situation(blue=DEFENDERS, yellow="baseline")
+    m.place(YELLOW, 1, -0.55, 0.35, math.pi)
+    m.place_ball(-0.66, 0.35)  # at the front of yellow 1, in our half, in the left lane
+    m.place(BLUE, 2, -0.75, 0.2, 0.0)  # the left defender is nearest: it goes for the ball
+    m.place(BLUE, 3, -1.0, -0.3, 0.0)  # the right defender, away from it, marks the carrier
+    assert within(m, 3, selects(m, BLUE, 3, "mark(o1)")) is not None
+
+
+def test_baseline_chasers_always_shoot() -> None:
+    m = situation(yellow="baseline")
+    chasers = [m.agents.index(m.agent(YELLOW, n)) for n in (1, 2, 3)]
+    for _ in range(60):
+        report = m.step()
+        for i in chasers:
+            cycle = report.steps[i].cycle
+            assert cycle is not None and cycle.deliberation.selected is not None
+            assert str(cycle.deliberation.selected.plan) == "shoot"
+
+
+def test_a_plan_that_succeeds_stops_being_the_running_plan() -> None:
+    m = situation(blue=STRIKER)
+    m.place_ball(-0.8, -0.4)  # the striker goes to wait at the centre of their area
+    striker = m.agent(BLUE, 1)
+    index = m.agents.index(striker)
+    done = within(m, 400, lambda r: r.steps[index].status == "succeeded")
+    assert done is not None
+    assert striker.deliberator.running is None  # the next cycle sees no running plan
+    report = m.step()
+    assert report.steps[index].cycle is not None and report.steps[index].cycle.sent
+
+
+def test_the_executive_implements_exactly_the_plan_library() -> None:
+    assert set(PLAN_TYPES) == read_plan_library(paths.ASP_DIR / "plans.lp")
