@@ -37,11 +37,11 @@ check: setup
 	  echo "bdi check $$agent"; $(BIN)/bdi check $$agent || exit $$?; \
 	done
 
-## match: until the match lands (issue 6), run the paper's Example 1 through the engine
+## match: one full default match, headless: the paper's team (blue) against the baseline
+## (yellow), seed 0, two halves of five minutes; the trace goes to a new folder under runs/
+RUN := runs/$(shell date +%Y%m%d-%H%M%S)-paper-vs-baseline-seed0
 match: setup
-	@echo "No match is played yet: the world and the executive layer are not built."
-	@echo "Running the paper's Example 1 (asp/examples/percepts/example1.lp) through the engine:"
-	$(BIN)/bdi decide asp/examples/paper.lp --percept asp/examples/percepts/example1.lp
+	$(BIN)/bdi match --blue paper --yellow baseline --seed 0 --out $(RUN)
 
 ## compare: the ASP engine against the Prolog reference: every shipped agent over 1000
 ## sampled cycles, and 500 generated agents over 10 cycles each

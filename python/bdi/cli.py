@@ -19,6 +19,8 @@ from .compare import Comparator, compare_generated, json_report, text_report
 from .compiler import DEFAULT_SELECTION, Selection, compile_agent
 from .engine import Deliberator, PerceptError
 from .errors import BdiError, Severity
+from .explain import explain_trace
+from .match import MatchOptions, play, summary_text
 from .percepts import explain_percept_error, read_percepts
 from .reference import REFERENCE_PL, PrologError, PrologProcess
 from .report import cycle_json
@@ -129,6 +131,41 @@ def cmd_check(args: argparse.Namespace) -> int:
     return EXIT_FINDINGS if errors else EXIT_OK
 
 
+def cmd_match(args: argparse.Namespace) -> int:
+    options = MatchOptions(blue=args.blue, yellow=args.yellow, seed=args.seed,
+                           halves=args.halves, half_seconds=args.half_seconds,
+                           players=args.players, realtime=args.realtime,
+                           reuse_unchanged=not args.no_reuse)
+    trace = Path(args.trace) if args.trace else None
+    record = Path(args.record) if args.record else None
+    if args.out:
+        out = Path(args.out)
+        out.mkdir(parents=True, exist_ok=True)
+        trace = trace or out / "trace.jsonl.gz"
+        record = record or out / "match.rrd"
+    result = play(options, trace, record=record, viewer=args.viewer)
+    text = summary_text(result)
+    if args.out:
+        (Path(args.out) / "summary.txt").write_text(text + "\n")
+    print(text)
+    if trace:
+        print(f"Trace: {trace}  (one JSON line per cycle and agent; bdi explain reads it)")
+    if record:
+        from .recording import display_available
+
+        if args.viewer and display_available():
+            print(f"Recording: {record} (streamed to the viewer too)")
+        else:
+            why = "no display here; " if args.viewer else ""
+            print(f"Recording: {record}  ({why}open it with: rerun {record})")
+    return EXIT_OK
+
+
+def cmd_explain(args: argparse.Namespace) -> int:
+    print(explain_trace(Path(args.trace), args.agent, args.cycle))
+    return EXIT_OK
+
+
 def _print_warnings(warnings: Sequence[object]) -> None:
     for w in warnings:
         print(w.render(), file=sys.stderr)  # type: ignore[attr-defined]
@@ -159,6 +196,35 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--allow-scripts", action="store_true",
                    help="let #script blocks in the agent's files run (refused by default)")
     p.set_defaults(run=cmd_check)
+
+    p = sub.add_parser("match", help="play a match between two teams on the simulated field")
+    p.add_argument("--blue", default="paper", metavar="TEAM",
+                   help="a team folder, or the name of one under asp/teams (default: paper)")
+    p.add_argument("--yellow", default="baseline", metavar="TEAM",
+                   help="the other team (default: baseline)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--halves", type=int, default=2)
+    p.add_argument("--half-seconds", type=float, default=300.0, metavar="T")
+    p.add_argument("--players", type=int, default=4, choices=[3, 4],
+                   help="robots a side, the goalkeeper included")
+    p.add_argument("--realtime", action="store_true", help="pace the match to the wall clock")
+    p.add_argument("--trace", metavar="FILE.jsonl",
+                   help="one JSON line per cycle and agent (gzip if it ends in .gz)")
+    p.add_argument("--record", metavar="FILE.rrd", help="write a rerun recording of the match")
+    p.add_argument("--viewer", action="store_true",
+                   help="also stream the recording to a rerun viewer (when a display exists)")
+    p.add_argument("--out", metavar="DIR",
+                   help="a run folder: the trace (trace.jsonl.gz), the recording (match.rrd) "
+                        "and the summary go there")
+    p.add_argument("--no-reuse", action="store_true",
+                   help="solve every cycle, even when percept and running plan are unchanged")
+    p.set_defaults(run=cmd_match)
+
+    p = sub.add_parser("explain", help="why a robot selected what it did, at one cycle of a trace")
+    p.add_argument("trace", metavar="TRACE.jsonl", help="a trace written by bdi match")
+    p.add_argument("--agent", required=True, metavar="ID", help="blue/0 ... yellow/3")
+    p.add_argument("--cycle", required=True, type=int, metavar="N")
+    p.set_defaults(run=cmd_explain)
 
     p = sub.add_parser("compare", help="run the ASP engine and the Prolog reference side by side")
     p.add_argument("agent", nargs="*", metavar="AGENT.lp", help="the agent's files, in rule order")
