@@ -41,8 +41,9 @@
 %* seen(O): O's position is perceived (a belief the constraints below use). *%
 seen(O) :- pos(_, _, O).
 
-% One place per object; what is said of a robot and the ball needs both seen.
-:- pos(Z, L, O), pos(Z2, L2, O), (Z, L) != (Z2, L2).
+% One place per object (counted, so that the ground size is linear in the zones, not
+% quadratic); what is said of a robot and the ball needs both seen.
+:- object(O), #count { Z, L : pos(Z, L, O) } > 1.
 :- hasBall(R), not seen(R).
 :- closest(R), not seen(R).
 :- closestMate(R), not seen(R).
@@ -52,11 +53,12 @@ seen(O) :- pos(_, _, O).
 :- ballDist(_, _), not seen(ball).
 :- ballMoving(_), not seen(ball).
 :- pathBlocked(T), T != goal, not seen(T).
-:- hasBall(R), hasBall(S), R != S.
-:- closest(R), closest(S), R != S.
-:- closestMate(R), closestMate(S), R != S.
-:- ballDist(R, D), ballDist(R, E), D != E.
-:- ballMoving(D), ballMoving(E), D != E.
+% At most one holder, closest robot, closest teammate, distance per robot, direction.
+:- #count { R : hasBall(R) } > 1.
+:- #count { R : closest(R) } > 1.
+:- #count { R : closestMate(R) } > 1.
+:- robot(R), #count { D : ballDist(R, D) } > 1.
+:- #count { D : ballMoving(D) } > 1.
 :- lost(O), pos(_, _, O).
 :- lost(O), stale(O).
 :- losing, winning.
