@@ -61,6 +61,8 @@ seen(O) :- pos(_, _, O).
 :- #count { D : ballMoving(D) } > 1.
 :- lost(O), pos(_, _, O).
 :- lost(O), stale(O).
+% The score is always known: exactly one of losing, winning, tied.
 :- losing, winning.
 :- losing, tied.
 :- winning, tied.
+:- not losing, not winning, not tied.

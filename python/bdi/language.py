@@ -258,9 +258,10 @@ class _Parse:
     diagnostics: list[Diagnostic] = field(default_factory=list)
 
 
-def parse_files(files: Sequence[str]) -> _Parse:
-    """Parse files (and their includes) with clingo's parser; its messages become diagnostics."""
-    check_sources(files)
+def parse_files(files: Sequence[str], allow_empty: bool = False) -> _Parse:
+    """Parse files (and their includes) with clingo's parser; its messages become diagnostics.
+    An empty file is refused unless allowed (an empty percept is a percept)."""
+    check_sources(files, allow_empty)
     result = _Parse()
 
     def on_message(code: clingo.MessageCode, message: str) -> None:
@@ -505,7 +506,7 @@ class _Classifier:
         shape = "reaction(Plan) :- Guard." if reactive else "intention(Desire, Plan) :- Guard."
         name = REACTION if reactive else INTENTION
         if arity != expected or head.ast_type != ast.ASTType.Function:
-            self.misuse(f"{name}/{arity}: a {'reactive' if reactive else 'intention'} rule is "
+            self.misuse(f"{name}/{arity}: {'a reactive' if reactive else 'an intention'} rule is "
                         f"{shape}", where)
             return
         goal = None if reactive else head.arguments[0]

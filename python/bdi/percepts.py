@@ -45,7 +45,7 @@ class PerceptFile:
 
 def read_percept(path: str) -> PerceptFile:
     """Read one percept file; anything but ground facts is bad input."""
-    parsed = parse_files([path])
+    parsed = parse_files([path], allow_empty=True)
     problems: list[Diagnostic] = [d for d in parsed.diagnostics if d.severity.value == "error"]
     atoms: list[tuple[clingo.Symbol, Location]] = []
     for stmt in parsed.statements:

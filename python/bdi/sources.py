@@ -91,6 +91,45 @@ def read_text(path: str, included_from: Location | None = None) -> str:
         ) from None
 
 
+#: clingo's integers are 32-bit and wrap silently past this; deeper nesting has no use in an
+#: agent and would only exhaust the stacks of the tools that walk terms
+INT_MAX = 2**31 - 1
+MAX_NESTING = 100
+_INTEGER = re.compile(r"(?<![A-Za-z0-9_'])\d+")
+
+
+def lexical_problems(path: str, text: str, allow_empty: bool = False) -> None:
+    """Refuse, before clingo sees them, what it would misread or choke on: a character outside
+    ASCII in code (clingo's names are ASCII; strings and comments may hold any), an integer
+    clingo would wrap, nesting deeper than MAX_NESTING, and (unless allowed) a file that holds
+    no statement at all."""
+    code = _code_only(text)
+    for offset, c in enumerate(code):
+        if ord(c) > 127:
+            raise BdiError.single(
+                "syntax", f"{c!r} (U+{ord(c):04X}) outside a string or comment: clingo's names "
+                          "and operators are ASCII", Location(path, *_position(text, offset)))
+    for match in _INTEGER.finditer(code):
+        if int(match.group()) > INT_MAX:
+            raise BdiError.single(
+                "syntax", f"the integer {match.group()} is outside clingo's range "
+                          f"(-{INT_MAX + 1} to {INT_MAX}); clingo would wrap it silently",
+                Location(path, *_position(text, match.start())))
+    depth = 0
+    for offset, c in enumerate(code):
+        if c in "([{":
+            depth += 1
+            if depth > MAX_NESTING:
+                raise BdiError.single(
+                    "syntax", f"nested more than {MAX_NESTING} levels deep",
+                    Location(path, *_position(text, offset)))
+        elif c in ")]}":
+            depth = max(0, depth - 1)
+    if not allow_empty and not code.strip():
+        raise BdiError.single("read", f"{path} holds no statement: an agent file needs at least "
+                                      "one rule, fact or declaration", Location(path, 1, 1))
+
+
 def includes_of(path: str, text: str) -> list[Include]:
     code = _code_only(text)
     found: list[Include] = []
@@ -115,8 +154,9 @@ def resolve_include(including: str, target: str) -> str:
     return os.path.normpath(beside) if os.path.dirname(including) else target
 
 
-def check_sources(files: Sequence[str]) -> None:
-    """Raise BdiError unless every file and everything it includes can be read, without cycles."""
+def check_sources(files: Sequence[str], allow_empty: bool = False) -> None:
+    """Raise BdiError unless every file and everything it includes can be read, without cycles,
+    and passes ``lexical_problems``."""
     if not files:
         raise BdiError.single("read", "no agent file given")
     finished: set[str] = set()
@@ -129,6 +169,7 @@ def check_sources(files: Sequence[str]) -> None:
         if key in finished:
             return
         text = read_text(path, at)
+        lexical_problems(path, text, allow_empty)
         stack.append((path, at))
         for inc in includes_of(path, text):
             visit(resolve_include(path, inc.target), stack, inc.location)
