@@ -20,6 +20,7 @@ from .compiler import DEFAULT_SELECTION, Selection, compile_agent
 from .engine import Deliberator, PerceptError
 from .errors import BdiError, Severity
 from .explain import explain_trace
+from .faults import Faults
 from .match import MatchOptions, play, summary_text
 from .percepts import explain_percept_error, read_percepts
 from .reference import REFERENCE_PL, PrologError, PrologProcess
@@ -135,7 +136,9 @@ def cmd_match(args: argparse.Namespace) -> int:
     options = MatchOptions(blue=args.blue, yellow=args.yellow, seed=args.seed,
                            halves=args.halves, half_seconds=args.half_seconds,
                            players=args.players, realtime=args.realtime,
-                           reuse_unchanged=not args.no_reuse)
+                           reuse_unchanged=not args.no_reuse,
+                           faults=Faults.parse(args.faults or "", args.players),
+                           budget_ms=args.budget_ms)
     trace = Path(args.trace) if args.trace else None
     record = Path(args.record) if args.record else None
     if args.out:
@@ -218,6 +221,12 @@ def build_parser() -> argparse.ArgumentParser:
                         "and the summary go there")
     p.add_argument("--no-reuse", action="store_true",
                    help="solve every cycle, even when percept and running plan are unchanged")
+    p.add_argument("--faults", metavar="SPEC",
+                   help="inject faults, e.g. drop=0.3,miss=0.1,noise=4,delay=2,loss=0.1,"
+                        "unresponsive=blue/2@30,stall=yellow/1:0.05 (see bdi.faults)")
+    p.add_argument("--budget-ms", type=float, metavar="MS",
+                   help="time budget of one deliberation; past it the running plan is kept "
+                        "(default: one vision frame; 0: unbounded)")
     p.set_defaults(run=cmd_match)
 
     p = sub.add_parser("explain", help="why a robot selected what it did, at one cycle of a trace")

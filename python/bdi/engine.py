@@ -12,6 +12,8 @@ Every cycle (section 4.4 of the paper) only assigns externals and solves:
 
 from __future__ import annotations
 
+import threading
+import time
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 
@@ -139,6 +141,52 @@ class NoStableModel(PerceptError):
     """The belief base has no stable model for this percept (only unstratified ones can)."""
 
 
+class Overrun(Exception):
+    """The solve took longer than the cycle's time budget: its answer is not used."""
+
+    def __init__(self, seconds: float, budget: float) -> None:
+        self.seconds, self.budget = seconds, budget
+        super().__init__(f"deliberation took {seconds * 1000:.1f} ms, over its budget of "
+                         f"{budget * 1000:.1f} ms")
+
+
+class SolveWatchdog:
+    """Bounds the time of solves: a daemon thread that interrupts a solve past its deadline.
+
+    A solve on a thread of its own (clingo's ``async_``) would cost about a millisecond per
+    cycle in thread hand-overs; instead solves run on the caller's thread and this one thread
+    looks at the armed deadline a few hundred times a second (the solve releases the GIL), so
+    arming costs two assignments and a runaway solve is stopped within ``period`` of its
+    deadline. One watchdog serves any number of agents of one thread.
+    """
+
+    def __init__(self, period: float = 0.002) -> None:
+        self.period = period
+        self._armed: tuple[float, clingo.Control] | None = None
+        self._stop = threading.Event()
+        self.interrupts = 0
+        self._thread = threading.Thread(target=self._watch, name="solve-watchdog", daemon=True)
+        self._thread.start()
+
+    def arm(self, control: clingo.Control, deadline: float) -> None:
+        self._armed = (deadline, control)
+
+    def disarm(self) -> None:
+        self._armed = None
+
+    def _watch(self) -> None:
+        clock = time.perf_counter
+        while not self._stop.wait(self.period):
+            armed = self._armed
+            if armed is not None and clock() > armed[0]:
+                self._armed = None
+                armed[1].interrupt()
+                self.interrupts += 1
+
+    def close(self) -> None:
+        self._stop.set()
+
+
 # --------------------------------------------------------------------------- reading models
 
 _RESULT_NAMES = {"justified", "applicable", "reaction", "selected", "inadmissible"}
@@ -230,8 +278,10 @@ def ground(agent: CompiledAgent, extra: str = "",
 
 
 def _solve(control: clingo.Control, with_beliefs: bool = False,
+           budget: float | None = None, watchdog: SolveWatchdog | None = None,
            ) -> tuple[list[Symbol], tuple[Symbol, ...] | None] | None:
-    """The shown atoms of the (optimal) model, and its actual beliefs if asked for."""
+    """The shown atoms of the (optimal) model, and its actual beliefs if asked for. With a
+    budget (seconds), a solve that takes longer raises Overrun; a watchdog interrupts it."""
     found: list[tuple[list[Symbol], tuple[Symbol, ...] | None]] = []
 
     def on_model(model: clingo.Model) -> None:
@@ -243,7 +293,20 @@ def _solve(control: clingo.Control, with_beliefs: bool = False,
             ))
         found.append((list(model.symbols(shown=True)), beliefs))
 
-    control.solve(on_model=on_model)
+    if budget is None:
+        control.solve(on_model=on_model)
+    else:
+        start = time.perf_counter()
+        if watchdog is not None:
+            watchdog.arm(control, start + budget)
+        try:
+            result = control.solve(on_model=on_model)
+        finally:
+            if watchdog is not None:
+                watchdog.disarm()
+        took = time.perf_counter() - start
+        if result.interrupted or took > budget:
+            raise Overrun(took, budget)
     return found[-1] if found else None  # with optimisation, the last model is optimal
 
 
@@ -265,6 +328,9 @@ class Deliberator:
     #: skip the solve when the percept and the running plan are those of the last cycle (the
     #: stable model is then the same); off, every cycle solves
     reuse_unchanged: bool = False
+    #: the time budget of one solve, in seconds (None: unbounded); past it, Overrun
+    budget: float | None = None
+    watchdog: SolveWatchdog | None = None
     solved: int = 0
     reused: int = 0
 
@@ -324,7 +390,7 @@ class Deliberator:
                    with_beliefs: bool = False) -> Deliberation:
         """Reactive check, justified desires, applicable intentions and selection."""
         self.update_percept(percept, running)
-        result = _solve(self.control, with_beliefs)
+        result = _solve(self.control, with_beliefs, self.budget, self.watchdog)
         if result is None:
             raise NoStableModel("the belief base has no stable model for this percept")
         deliberation = read_model(*result)

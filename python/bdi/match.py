@@ -19,6 +19,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, BinaryIO
 
+import numpy as np
+
 from soccersim import BLUE, YELLOW, Simulation
 from soccersim.config import MatchConfig, WorldConfig
 from soccersim.packets import VisionPacket
@@ -26,9 +28,11 @@ from soccersim.referee import Event
 
 from . import paths
 from .compiler import CompiledAgent, compile_agent
+from .engine import SolveWatchdog
 from .errors import BdiError
 from .executive.agent import CommandPacer, RobotAgent, Step
 from .executive.sensorial import SensorialConfig, TeamView
+from .faults import Faults
 from .report import deliberation_json
 
 if TYPE_CHECKING:
@@ -83,6 +87,9 @@ class MatchOptions:
     reuse_unchanged: bool = True  # skip the solve when percept and running plan are unchanged
     world: WorldConfig | None = None
     sensorial: SensorialConfig | None = None
+    faults: Faults = field(default_factory=Faults)
+    #: the time budget of one deliberation, in ms (None: one vision frame; 0: unbounded)
+    budget_ms: float | None = None
 
 
 @dataclass
@@ -110,6 +117,7 @@ class MatchResult:
     commands: dict[str, int]
     vision: dict[str, int]
     teams: dict[str, str] = field(default_factory=dict)
+    faults: str = "none"
 
     @property
     def speed(self) -> float:
@@ -184,7 +192,7 @@ class Match:
 
     def __init__(self, options: MatchOptions) -> None:
         self.options = options
-        base = options.world or WorldConfig()
+        base = options.faults.world(options.world or WorldConfig())
         self.config = base.with_(match=MatchConfig(
             players=options.players, halves=options.halves, half_seconds=options.half_seconds,
             stuck_seconds=base.match.stuck_seconds, stuck_distance=base.match.stuck_distance))
@@ -199,13 +207,30 @@ class Match:
         self.views = {team: TeamView(team, self.config.field, options.players,
                                      options.sensorial) for team in (BLUE, YELLOW)}
         link = self.config.command
+        budget_ms = options.budget_ms
+        if budget_ms is None:
+            budget_ms = 1000.0 * self.config.frame_time
+        budget = budget_ms / 1000.0 if budget_ms > 0 else None
+        self.watchdog = SolveWatchdog() if budget is not None else None
         self.agents = [
             RobotAgent(team, n, compiled[path], self.views[team], options.reuse_unchanged,
-                       CommandPacer(link.max_rate, keepalive=link.watchdog / 2))
+                       CommandPacer(link.max_rate, keepalive=link.watchdog / 2),
+                       budget, self.watchdog, self._stall(team, n))
             for team in (BLUE, YELLOW) for n, path in enumerate(self.roles[team])]
         self.events: list[Event] = list(self.sim.start_events)
         self.justified = {a.name: Counter[str]() for a in self.agents}
         self.selected = {a.name: Counter[str]() for a in self.agents}
+
+    def _stall(self, team: str, number: int) -> tuple[float, np.random.Generator] | None:
+        share = self.options.faults.stall_share(team, number)
+        if share <= 0:
+            return None
+        rng = np.random.default_rng([self.options.seed, 0x57A1, BLUE == team, number])
+        return share, rng
+
+    def close(self) -> None:
+        if self.watchdog is not None:
+            self.watchdog.close()
 
     def agent(self, team: str, number: int) -> RobotAgent:
         return next(a for a in self.agents if a.team == team and a.number == number)
@@ -218,6 +243,9 @@ class Match:
 
     def step(self) -> FrameReport:
         sim = self.sim
+        for team, number, at in self.options.faults.unresponsive:
+            if sim.world.time >= at:
+                sim.commands.disabled.add((team, number))
         frame = sim.step_frame()
         self.events.extend(frame.events)
         if any(e.kind in ("kickoff", "stuck") for e in frame.events):
@@ -265,6 +293,7 @@ class Match:
                     if lag > 0:
                         time.sleep(lag)
         finally:
+            self.close()
             if writer:
                 writer.close()
             if recorder is not None:
@@ -277,7 +306,7 @@ class Match:
         files = {a.name: list(a.agent.program.files) for a in self.agents}
         return {"trace": "bdi match", "blue": o.blue, "yellow": o.yellow, "seed": o.seed,
                 "halves": o.halves, "half_seconds": o.half_seconds, "players": o.players,
-                "agents": files}
+                "faults": o.faults.describe(), "agents": files}
 
     def result(self, wall: float) -> MatchResult:
         sim = self.sim
@@ -297,7 +326,8 @@ class Match:
             wall, dict(totals.__dict__),
             {"frames": sim.vision.frames, "dropped": sim.vision.dropped,
              "missed": sim.vision.missed},
-            {BLUE: self.options.blue, YELLOW: self.options.yellow})
+            {BLUE: self.options.blue, YELLOW: self.options.yellow},
+            self.options.faults.describe())
 
 
 def play(options: MatchOptions, trace: Path | None = None,
@@ -356,15 +386,31 @@ def summary_text(result: MatchResult) -> str:
                                       for p, n in plans.most_common()))
     c = result.commands
     lines.append("")
+    lines.append(f"Faults injected: {result.faults}")
     lines.append(f"Command link: {c['sent']} sent, {c['transmitted']} transmitted, "
-                 f"{c['dropped']} dropped, {c['lost']} lost, {c['watchdog_stops']} watchdog "
-                 "stops")
+                 f"{c['dropped']} dropped, {c['lost']} lost, {c['ignored']} ignored by "
+                 f"unresponsive robots, {c['watchdog_stops']} watchdog stops")
     v = result.vision
     lines.append(f"Vision: {v['frames']} frames, {v['dropped']} dropped, {v['missed']} missed "
                  "detections")
-    faults: Counter[str] = Counter()
-    for a in result.agents:
-        faults["inadmissible percepts"] += a.counters["inadmissible"]
-        faults["unknown plans"] += a.counters["unknown_plans"]
-    lines.append("Percepts refused: " + ", ".join(f"{k} {v}" for k, v in faults.items()))
+    counts = fault_counters(result)
+    lines.append("Deliberation: " + ", ".join(
+        f"{k.replace('_', ' ')} {counts[k]}"
+        for k in ("inadmissible_percepts", "unknown_plans", "overruns", "stalls")))
     return "\n".join(lines)
+
+
+def fault_counters(result: MatchResult) -> dict[str, int]:
+    """Every fault of a match and what it caused, summed over agents."""
+    counts = {"vision_frames_dropped": result.vision["dropped"],
+              "vision_objects_missed": result.vision["missed"],
+              "commands_lost": result.commands["lost"],
+              "commands_ignored": result.commands["ignored"],
+              "watchdog_stops": result.commands["watchdog_stops"],
+              "inadmissible_percepts": 0, "unknown_plans": 0, "overruns": 0, "stalls": 0}
+    for a in result.agents:
+        counts["inadmissible_percepts"] += a.counters["inadmissible"]
+        counts["unknown_plans"] += a.counters["unknown_plans"]
+        counts["overruns"] += a.counters["overruns"]
+        counts["stalls"] += a.counters["stalls"]
+    return counts

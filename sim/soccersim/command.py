@@ -27,6 +27,7 @@ class LinkCounters:
     lost: int = 0  # transmitted but never received
     delivered: int = 0  # received by the robot
     cancelled: int = 0  # waiting or in flight at a restart, and forgotten
+    ignored: int = 0  # received by a robot that stopped responding (a fault)
     watchdog_stops: int = 0  # times the robot stopped for lack of commands
 
     def add(self, other: LinkCounters) -> None:
@@ -78,6 +79,7 @@ class CommandServer:
             while link.in_flight and link.in_flight[0][0] <= now:
                 _, action = link.in_flight.popleft()
                 if key in self.disabled:
+                    link.counters.ignored += 1
                     continue
                 link.counters.delivered += 1
                 link.last_heard = now

@@ -13,11 +13,21 @@ import time
 from dataclasses import dataclass, field
 
 import clingo
+import numpy as np
 
 from soccersim.actions import STOP, BasicAction
 
 from ..compiler import CompiledAgent
-from ..engine import Cycle, Deliberator, Inadmissible, NoStableModel, UnknownAtoms
+from ..engine import (
+    Cycle,
+    Deliberator,
+    Inadmissible,
+    NoStableModel,
+    Overrun,
+    SolveWatchdog,
+    UnknownAtoms,
+)
+from ..faults import StallPropagator
 from .plans import Context, Plan, Status, UnknownPlan, start_plan
 from .sensorial import TeamView
 
@@ -27,6 +37,8 @@ class AgentCounters:
     cycles: int = 0
     inadmissible: int = 0  # percepts the constraints refused: the running plan was kept
     unknown_plans: int = 0  # selected plans the planner manager does not implement
+    overruns: int = 0  # solves past the time budget: the running plan was kept
+    stalls: int = 0  # solves slowed down on purpose (fault injection)
     plans_started: int = 0
     succeeded: int = 0
     failed: int = 0
@@ -72,10 +84,19 @@ class Step:
 
 class RobotAgent:
     def __init__(self, team: str, number: int, agent: CompiledAgent, view: TeamView,
-                 reuse_unchanged: bool = True, pacer: CommandPacer | None = None) -> None:
+                 reuse_unchanged: bool = True, pacer: CommandPacer | None = None,
+                 budget: float | None = None, watchdog: SolveWatchdog | None = None,
+                 stall: tuple[float, np.random.Generator] | None = None) -> None:
+        """``budget``: seconds a solve may take (with the watchdog that interrupts it);
+        ``stall``: a fault, the share of cycles whose solve sleeps past the budget."""
         self.team, self.number = team, number
         self.agent = agent
-        self.deliberator = Deliberator(agent)
+        self.deliberator = Deliberator(agent, budget=budget, watchdog=watchdog)
+        self.stall = stall
+        self.stall_propagator: StallPropagator | None = None
+        if stall is not None:
+            self.stall_propagator = StallPropagator()
+            self.deliberator.control.register_propagator(self.stall_propagator)
         self.view = view
         self.context = Context(view, number)
         self.deliberator.reuse_unchanged = reuse_unchanged
@@ -94,10 +115,18 @@ class RobotAgent:
         counters.cycles += 1
         problem = ""
         cycle: Cycle | None = None
+        if self.stall is not None and self.stall_propagator is not None:
+            share, rng = self.stall
+            if rng.random() < share:  # drawn every cycle, so the schedule follows the seed
+                self.stall_propagator.pending = 1.5 * (self.deliberator.budget or 0.01)
         start = time.perf_counter()
         was_running = self.deliberator.running
         try:
             cycle = self.deliberator.cycle(percept)
+        except Overrun as exc:
+            counters.overruns += 1
+            # the measured time stays out of the trace: a seed gives the same trace
+            problem = f"overrun: over the budget of {exc.budget * 1000:.1f} ms"
         except Inadmissible as exc:
             counters.inadmissible += 1
             problem = f"inadmissible percept: {exc}"
@@ -105,6 +134,9 @@ class RobotAgent:
             counters.inadmissible += 1
             problem = f"bad percept: {exc}"
         counters.latencies_ms.append((time.perf_counter() - start) * 1000.0)
+        if self.stall_propagator is not None:
+            counters.stalls = self.stall_propagator.stalled
+            self.stall_propagator.pending = 0.0  # a reused cycle did not solve: no stall
         if cycle is not None and cycle.sent and cycle.running is not None:
             try:
                 self.plan = start_plan(cycle.running, self.context)
