@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import math
 
-import clingo
 import numpy as np
 import pytest
 
@@ -119,6 +118,6 @@ def test_every_percept_is_admissible_for_the_team_agents() -> None:
 
 def test_names_are_relative_to_the_agent() -> None:
     view = TeamView(YELLOW, FIELD, players=2)
-    assert view.name((YELLOW, 1), 1) == clingo.Function("me")
-    assert view.name((YELLOW, 0), 1) == clingo.Function("t0")
-    assert view.name((BLUE, 1), 1) == clingo.Function("o1")
+    assert view.name((YELLOW, 1), 1) == "me"
+    assert view.name((YELLOW, 0), 1) == "t0"
+    assert view.name((BLUE, 1), 1) == "o1"

@@ -16,6 +16,7 @@ import threading
 import time
 from collections.abc import Iterable
 from dataclasses import dataclass, field
+from typing import Any
 
 import clingo
 
@@ -222,6 +223,72 @@ def read_model(symbols: Iterable[Symbol], beliefs: tuple[Symbol, ...] | None = N
                         tuple(violations), beliefs)
 
 
+def symbol_key(sym: Symbol) -> int:
+    """A symbol's identity as a plain int: clingo interns symbols, so equal symbols have the
+    same 64-bit representation. Hashing a Symbol is a call into libclingo (about 1 us); a dict
+    keyed by this int is ten times faster, which counts on the per-cycle path."""
+    return sym._rep  # type: ignore[attr-defined, no-any-return]  # clingo 5.8's Symbol slot
+
+
+class ModelReader:
+    """``read_model`` for one Control, remembering what each shown atom means: after the first
+    cycles a model is read with one dict look-up per shown atom, and sorted by keys computed
+    once (plans by their rank in clingo's term order)."""
+
+    def __init__(self, plans: Iterable[Symbol]) -> None:
+        self._plan_rank = {symbol_key(p): i for i, p in enumerate(sorted(plans))}
+        self._cache: dict[int, tuple[str, object, tuple[object, ...]]] = {}
+
+    def _rank(self, plan: Symbol) -> object:
+        rank = self._plan_rank.get(symbol_key(plan))
+        return (0, rank) if rank is not None else (1, plan)  # unknown plans: clingo's order
+
+    def _parse(self, sym: Symbol) -> tuple[str, object, tuple[object, ...]]:
+        name, args = sym.name, sym.arguments
+        if name == "applicable":
+            a = Applicable(args[0], args[1].number, args[2].number)
+            return name, a, (a.rule, self._rank(a.plan), a.importance)
+        if name == "justified":
+            j = Justified(args[0], args[1].number)
+            return name, j, (str(j.desire), j.importance)
+        if name == "selected":
+            imp = args[1]
+            importance = imp.number if imp.type == clingo.SymbolType.Number else None
+            return name, Selected(args[0], importance, args[2].number), ()
+        if name == "reaction":
+            r = Reaction(args[0], args[1].number)
+            return name, r, (r.rule, self._rank(r.plan))
+        if name == "inadmissible":
+            v = Violation(args[0].number, tuple(args[1].arguments))
+            return name, v, (v.constraint, v.bindings)
+        return name, None, ()
+
+    def read(self, symbols: Iterable[Symbol], beliefs: tuple[Symbol, ...] | None = None,
+             ) -> Deliberation:
+        found: dict[str, list[tuple[tuple[object, ...], object]]] = {
+            "justified": [], "applicable": [], "reaction": [], "inadmissible": []}
+        selected = None
+        cache = self._cache
+        for sym in symbols:
+            key = symbol_key(sym)
+            entry = cache.get(key)
+            if entry is None:
+                entry = cache[key] = self._parse(sym)
+            name, item, order = entry
+            if name == "selected":
+                selected = item
+            elif name in found:
+                found[name].append((order, item))
+
+        def ordered(name: str) -> tuple[Any, ...]:
+            items = found[name]
+            items.sort(key=lambda pair: pair[0])  # type: ignore[arg-type, return-value]
+            return tuple(item for _, item in items)
+
+        return Deliberation(ordered("justified"), ordered("applicable"), ordered("reaction"),
+                            selected, ordered("inadmissible"), beliefs)  # type: ignore[arg-type]
+
+
 class GroundingMessages:
     """Collects clingo's messages while grounding, to report them at the user's locations."""
 
@@ -349,29 +416,40 @@ class Deliberator:
             for atom in atoms.by_signature("running", 1)
             if atom.is_external
         }
-        self.control.assign_external(clingo.Function("_report_inadmissible"), True)
-        self._true: set[int] = set()
+        # Admissibility is enforced (a violated constraint: no model) and diagnosed only then,
+        # by solving again with the violations reported (admissible.lp): cheaper every cycle.
+        self._report = clingo.Function("_report_inadmissible")
+        self.control.assign_external(self._report, False)
+        #: the same maps keyed by symbol_key, for the per-cycle path
+        self._sensed_by_key = {symbol_key(s): lit for s, lit in self.sensed.items()}
+        self._plans_by_key = {symbol_key(p): lit for p, lit in self.plans.items()}
+        self.reader = ModelReader(self.plans)
+        self._true: frozenset[int] = frozenset()
         self._running_literal: int | None = None
-        self._last: tuple[frozenset[Symbol], Symbol | None, Deliberation] | None = None
+        self._last: tuple[frozenset[int], int | None, Deliberation] | None = None
 
     # -- step 1
-    def update_percept(self, percept: Iterable[Symbol], running: Symbol | None) -> None:
-        """Assign the externals that changed: sensed atoms, then the running plan."""
-        literals: set[int] = set()
-        unknown: list[Symbol] = []
-        for atom in percept:
-            literal = self.sensed.get(atom)
-            if literal is None:
-                unknown.append(atom)
-            else:
-                literals.add(literal)
-        if unknown:
+    def literals(self, percept: Iterable[Symbol], running: Symbol | None,
+                 ) -> tuple[frozenset[int], int | None]:
+        """The program literals of a percept's atoms and of the running plan."""
+        by_key = self._sensed_by_key
+        found = [by_key.get(symbol_key(atom), 0) for atom in percept]
+        literals = frozenset(found)
+        if 0 in literals:  # 0 is never a program literal: an atom outside every domain
+            unknown = [a for a, lit in zip(percept, found, strict=True) if lit == 0]
             raise UnknownAtoms(sorted(set(unknown)))
         running_literal = None
         if running is not None:
-            running_literal = self.plans.get(running)
+            running_literal = self._plans_by_key.get(symbol_key(running))
             if running_literal is None:
                 raise UnknownPlan(running)
+        return literals, running_literal
+
+    def update_percept(self, percept: Iterable[Symbol], running: Symbol | None) -> None:
+        """Assign the externals that changed: sensed atoms, then the running plan."""
+        self.assign(*self.literals(list(percept), running))
+
+    def assign(self, literals: frozenset[int], running_literal: int | None) -> None:
         assign = self.control.assign_external
         for literal in self._true - literals:
             assign(literal, False)
@@ -390,10 +468,19 @@ class Deliberator:
                    with_beliefs: bool = False) -> Deliberation:
         """Reactive check, justified desires, applicable intentions and selection."""
         self.update_percept(percept, running)
+        return self._solve_assigned(with_beliefs)
+
+    def _solve_assigned(self, with_beliefs: bool = False) -> Deliberation:
         result = _solve(self.control, with_beliefs, self.budget, self.watchdog)
+        if result is None:  # a violated constraint: solve again, reporting which
+            self.control.assign_external(self._report, True)
+            try:
+                result = _solve(self.control, with_beliefs, self.budget, self.watchdog)
+            finally:
+                self.control.assign_external(self._report, False)
         if result is None:
             raise NoStableModel("the belief base has no stable model for this percept")
-        deliberation = read_model(*result)
+        deliberation = self.reader.read(*result)
         if deliberation.violations:
             raise Inadmissible(deliberation.violations, deliberation)
         return deliberation
@@ -401,19 +488,16 @@ class Deliberator:
     # -- the whole cycle
     def cycle(self, percept: Iterable[Symbol]) -> Cycle:
         """Steps 1 to 6: deliberate, then send the selected plan unless it is already running."""
-        deliberation = None
-        if self.reuse_unchanged:
-            key = frozenset(percept)
-            last = self._last
-            if last is not None and last[0] == key and last[1] == self.running:
-                deliberation = last[2]
-                self.reused += 1
-            else:
-                deliberation = self.deliberate(key, self.running)
-                self._last = (key, self.running, deliberation)
-                self.solved += 1
+        literals, running_literal = self.literals(list(percept), self.running)
+        last = self._last
+        if self.reuse_unchanged and last is not None and last[0] == literals \
+                and last[1] == running_literal:
+            deliberation = last[2]
+            self.reused += 1
         else:
-            deliberation = self.deliberate(percept, self.running)
+            self.assign(literals, running_literal)
+            deliberation = self._solve_assigned()
+            self._last = (literals, running_literal, deliberation)
             self.solved += 1
         self.cycles += 1
         selected = deliberation.selected

@@ -59,23 +59,15 @@ def behind(ball: Point, aim: Point, distance: float) -> Point:
 
 @dataclass(frozen=True)
 class Bounds:
-    """The part of the field a robot's centre can reach (half a robot inside the walls). The
-    goal boxes are open: in front of a goal mouth a robot can go into the box, which is how
-    it gets behind a ball lying on the goal line."""
+    """The part of the field a robot's centre can reach (half a robot inside the walls)."""
 
     half_length: float
     half_width: float
-    goal_half_width: float = 0.25
-    goal_depth: float = 0.12
     margin: float = 0.13  # the far corner of a prong, so the robot can still turn
 
     def clamp(self, p: Point) -> Point:
-        hw = self.half_width - self.margin
-        y = max(-hw, min(hw, p.y))
-        hl = self.half_length - self.margin
-        if abs(y) < self.goal_half_width - 0.09:  # in front of a goal mouth: into the box
-            hl = self.half_length + self.goal_depth - 0.08
-        return Point(max(-hl, min(hl, p.x)), y)
+        hl, hw = self.half_length - self.margin, self.half_width - self.margin
+        return Point(max(-hl, min(hl, p.x)), max(-hw, min(hw, p.y)))
 
     def inside(self, p: Point) -> bool:
         return self.clamp(p) == p

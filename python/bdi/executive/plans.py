@@ -55,8 +55,7 @@ class Context:
     @property
     def bounds(self) -> Bounds:
         field = self.view.geometry.field
-        return Bounds(field.half_length, field.half_width, field.goal_width / 2,
-                      field.goal_depth)
+        return Bounds(field.half_length, field.half_width)
 
     def key(self, name: str) -> Key | None:
         """A relative robot name (me, t1, o2) as a robot key."""
@@ -286,14 +285,6 @@ class Guard(Plan):
         goal = geo.own_goal()
         half = geo.field.goal_width / 2 - 0.05
         line = goal.x + self.LINE
-        if ball is not None and ball.point.x < line and abs(ball.point.y) < half + 0.1 \
-                and ball.velocity.norm() < 0.25:
-            # the ball lies behind the guard line (not a shot: it is slow): get behind it, from
-            # the goal box, and push it out, forward and away from the middle of the goal
-            side = 1.0 if ball.point.y >= 0 else -1.0
-            aim = Point(ball.point.x + 0.6, side * 0.5)
-            action, _ = push_toward(me, ball.point, aim, CRUISE, self.context.bounds)
-            return action, Status.RUNNING
         if ball is None:
             y = 0.0
         elif ball.velocity.x < -0.2 and ball.point.x > line:  # a shot: where it will cross

@@ -13,6 +13,7 @@ facts lives in the agents' ``.lp`` files. The atoms are those asp/sensorial.lp d
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Iterable
 from dataclasses import dataclass
@@ -26,6 +27,13 @@ from .geometry import FieldGeometry, Point, direction, wrap
 
 Key = tuple[str, int]  # a robot: (team, shirt number)
 F = clingo.Function
+
+
+@functools.cache
+def atom(name: str, *args: str) -> clingo.Symbol:
+    """The sensed atom name(args...), made once: building a clingo Symbol is a call into
+    libclingo, and a percept is dozens of atoms, every frame, for every robot."""
+    return F(name, [F(a) for a in args])
 
 
 @dataclass(frozen=True)
@@ -79,7 +87,7 @@ class TeamView:
         self.ball: Estimate | None = None
         self.robots: dict[Key, Estimate] = {}
         self.now = 0.0
-        self._names: dict[tuple[Key, int], clingo.Symbol] = {}
+        self._names: dict[tuple[Key, int], str] = {}
 
     # -- the world model
     def update(self, packet: VisionPacket | None, now: float) -> None:
@@ -118,13 +126,13 @@ class TeamView:
         return [(t, n) for t in (self.team, other) for n in range(self.players)]
 
     # -- names, relative to one agent
-    def name(self, key: Key, me: int) -> clingo.Symbol:
+    def name(self, key: Key, me: int) -> str:
+        """A robot's name as the agent numbered ``me`` sees it: me, t0..t3, o0..o3."""
         cached = self._names.get((key, me))
         if cached is None:
             team, number = key
             mine = "me" if number == me else f"t{number}"
-            text = mine if team == self.team else f"o{number}"
-            cached = self._names[(key, me)] = F(text)
+            cached = self._names[(key, me)] = mine if team == self.team else f"o{number}"
         return cached
 
     # -- the percept
@@ -135,59 +143,59 @@ class TeamView:
         zone, lane = geo.zone, geo.lane
         ball = self.seen_ball()
         robots = {key: self.seen_robot(key) for key in self.keys()}
-        ball_name = F("ball")
+        ball_name = "ball"
         # where everything is, or that it is stale or lost
         if ball is None:
-            atoms.append(F("lost", [ball_name]))
+            atoms.append(atom("lost", ball_name))
         else:
-            atoms.append(F("pos", [F(zone(ball.point.x)), F(lane(ball.point.y)), ball_name]))
+            atoms.append(atom("pos", zone(ball.point.x), lane(ball.point.y), ball_name))
             if ball.stale:
-                atoms.append(F("stale", [ball_name]))
+                atoms.append(atom("stale", ball_name))
             if ball.velocity.x > cfg.moving_speed:
-                atoms.append(F("ballMoving", [F("toThem")]))
+                atoms.append(atom("ballMoving", "toThem"))
             elif ball.velocity.x < -cfg.moving_speed:
-                atoms.append(F("ballMoving", [F("toUs")]))
+                atoms.append(atom("ballMoving", "toUs"))
         for key, seen in robots.items():
             name = self.name(key, me)
             if seen is None:
-                atoms.append(F("lost", [name]))
+                atoms.append(atom("lost", name))
                 continue
-            atoms.append(F("pos", [F(zone(seen.point.x)), F(lane(seen.point.y)), name]))
+            atoms.append(atom("pos", zone(seen.point.x), lane(seen.point.y), name))
             if seen.stale:
-                atoms.append(F("stale", [name]))
+                atoms.append(atom("stale", name))
         # the ball and the robots around it
         if ball is not None:
             distances = {key: (seen.point - ball.point).norm()
                          for key, seen in robots.items() if seen is not None}
             for key, dist in distances.items():
                 bucket = "near" if dist < cfg.near else "mid" if dist < cfg.mid else "far"
-                atoms.append(F("ballDist", [self.name(key, me), F(bucket)]))
+                atoms.append(atom("ballDist", self.name(key, me), bucket))
             holder = self._holder(robots, ball, distances)
             if holder is not None:
-                atoms.append(F("hasBall", [self.name(holder, me)]))
+                atoms.append(atom("hasBall", self.name(holder, me)))
             if distances:
                 closest = min(distances, key=lambda k: (distances[k], k))
-                atoms.append(F("closest", [self.name(closest, me)]))
+                atoms.append(atom("closest", self.name(closest, me)))
                 mates = {k: v for k, v in distances.items() if k[0] == self.team}
                 if mates:
                     mate = min(mates, key=lambda k: (mates[k], k))
-                    atoms.append(F("closestMate", [self.name(mate, me)]))
+                    atoms.append(atom("closestMate", self.name(mate, me)))
         # the straight ways from me
         mine = robots.get((self.team, me))
         if mine is not None:
-            targets: list[tuple[clingo.Symbol, Point, Key | None]] = [
-                (F("goal"), geo.their_goal(), None)]
+            targets: list[tuple[str, Point, Key | None]] = [
+                ("goal", geo.their_goal(), None)]
             if ball is not None:
                 targets.append((ball_name, ball.point, None))
             for key, seen in robots.items():
                 if seen is not None and key[0] == self.team and key[1] != me:
                     targets.append((self.name(key, me), seen.point, key))
-            for symbol, point, target_key in targets:
+            for target, point, target_key in targets:
                 others = (s.point for k, s in robots.items()
                           if s is not None and k != (self.team, me) and k != target_key)
                 if blocked(mine.point, point, others, cfg.blocking_distance):
-                    atoms.append(F("pathBlocked", [symbol]))
-        atoms.append(F("losing" if ours < theirs else "winning" if ours > theirs else "tied"))
+                    atoms.append(atom("pathBlocked", target))
+        atoms.append(atom("losing" if ours < theirs else "winning" if ours > theirs else "tied"))
         return atoms
 
     def _holder(self, robots: dict[Key, Seen | None], ball: Seen,
