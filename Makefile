@@ -8,7 +8,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: setup test check match compare bench lint clean
+.PHONY: setup test check match compare bench soak lint clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -51,10 +51,17 @@ compare: setup
 	done
 	$(BIN)/bdi compare --generated 500 --cycles 10
 
-## bench: the benchmarks (for now: the world's speed and the two selection encodings)
+## bench: every benchmark in one run (deliberation latency against the Prolog reference,
+## scaling, stability, world and match speed); one table, and bench/results.json
 bench: setup
-	$(BIN)/python -m soccersim.bench
-	$(BIN)/python -m bdi.bench.selection
+	$(BIN)/python -m bdi.bench --out bench/results.json
+
+## soak: the reliability runs in full: the bad-input properties with 1,000 random files,
+## 200 seeded matches under mixed faults, byte-identical traces per seed, a one-hour match
+soak: setup
+	BDI_HYPOTHESIS_PROFILE=soak $(BIN)/python -m pytest -q tests/test_bad_input.py
+	$(BIN)/python -m bdi.soak --matches 200 --half-seconds 10 --long-seconds 3600 \
+	  --out bench/soak.json
 
 ## lint: ruff and mypy (installs the lint extras)
 lint: setup

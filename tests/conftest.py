@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import textwrap
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -9,10 +10,17 @@ from pathlib import Path
 
 import clingo
 import pytest
+from hypothesis import settings
 
 from bdi import paths
 from bdi.cli import main
 from bdi.compiler import CompiledAgent, Selection, compile_agent
+
+
+# Property tests: a few seeded cases in `make test`, many random ones in `make soak`.
+settings.register_profile("fast", max_examples=25, deadline=None, derandomize=True)
+settings.register_profile("soak", max_examples=1000, deadline=None)
+settings.load_profile(os.environ.get("BDI_HYPOTHESIS_PROFILE", "fast"))
 
 PAPER = str(paths.EXAMPLES_DIR / "paper.lp")
 EXAMPLE1 = str(paths.EXAMPLES_DIR / "percepts" / "example1.lp")

@@ -111,8 +111,7 @@ def paper_prefix(n: int) -> bytes:
     return data[: n % (len(data) + 1)]
 
 
-@settings(max_examples=25, deadline=None, derandomize=True,
-          suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(content=st.one_of(texts, st.integers(0, 10_000).map(paper_prefix)),
        command=st.sampled_from(("decide", "compile", "check")))
 def test_any_file_gets_an_answer(bdi, tmp_path: Path, content: str | bytes,

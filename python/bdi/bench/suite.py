@@ -1,0 +1,436 @@
+"""The benchmarks, in one run: ``make bench`` (``python -m bdi.bench``).
+
+    .venv/bin/python -m bdi.bench [--quick] [--out bench/results.json]
+
+Prints one table and writes every figure to a JSON file. Each latency is the median and the
+99th percentile over many cycles after a warm-up, and every variant of one agent gets the same
+seeded sequence of (percept, running plan) cycles:
+
+* **agents**: the paper's agent (sampled admissible percepts) and every shipped team agent
+  (the percepts it had in a seeded match), through the multi-shot engine with the default
+  selection encoding, the other encoding, a fresh Control grounded every cycle, and the Prolog
+  reference in one persistent ``swipl`` (timed inside Prolog, and round trip from Python);
+* **scaling**: synthetic agents of 10 to 10,000 rules, each in a process of its own: grounding
+  time, per-cycle latency, resident memory, and the Prolog reference's;
+* **stability**: one agent for 100,000 cycles, latency and memory early and late;
+* **speed**: the world alone and a whole 4-against-4 match, in simulated seconds per wall second.
+
+Ratios are computed pair by pair from figures of the same run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import multiprocessing
+import platform
+import tempfile
+import threading
+import time
+from collections.abc import Callable, Sequence
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import asdict, dataclass
+from datetime import datetime, timezone
+from pathlib import Path
+from typing import Any
+
+import clingo
+
+from .. import paths
+from ..compiler import CompiledAgent, Selection, compile_agent
+from ..engine import Deliberator, deliberate_fresh
+from ..reference import PrologError, PrologProcess
+from ..space import PerceptSpace
+from .common import Latency, latency, summarize, synthetic_agent
+
+Symbol = clingo.Symbol
+Cycles = list[tuple[tuple[Symbol, ...], Symbol | None]]
+
+
+@dataclass(frozen=True)
+class BenchConfig:
+    cycles: int = 2000  # measured cycles per agent and variant
+    warmup: int = 200
+    fresh_cycles: int = 200  # a fresh Control per cycle is slow: fewer cycles
+    sizes: tuple[int, ...] = (10, 100, 1000, 10000)
+    scaling_cycles: int = 500
+    prolog_budget_s: float = 60.0  # per scaling size; past it the reference "did not finish"
+    stability_cycles: int = 100_000
+    world_seconds: float = 120.0
+    match_seconds: float = 60.0
+    match_seed: int = 0
+
+    @staticmethod
+    def quick() -> BenchConfig:
+        return BenchConfig(cycles=40, warmup=10, fresh_cycles=10, sizes=(10, 100),
+                           scaling_cycles=20, prolog_budget_s=20.0, stability_cycles=3000,
+                           world_seconds=2.0, match_seconds=2.0)
+
+
+def rss_mib() -> float:
+    """Resident memory of this process (Linux /proc), in MiB."""
+    for line in Path("/proc/self/status").read_text().splitlines():
+        if line.startswith("VmRSS:"):
+            return int(line.split()[1]) / 1024.0
+    return float("nan")
+
+
+def _figure(lat: Latency) -> dict[str, float]:
+    return {"median_ms": round(lat.median_ms, 4), "p99_ms": round(lat.p99_ms, 4)}
+
+
+# --------------------------------------------------------------------------- cycles to replay
+
+
+def sampled_cycles(agent: CompiledAgent, count: int, seed: int = 1) -> Cycles:
+    """Sampled admissible percepts, the running plan carried by the default engine."""
+    space = PerceptSpace(agent.program, seed)
+    deliberator = Deliberator(agent)
+    cycles: Cycles = []
+    for _ in range(count):
+        percept = tuple(space.sample() or [])
+        cycles.append((percept, deliberator.running))
+        deliberator.cycle(percept)
+    return cycles
+
+
+def match_cycles(seed: int, seconds: float) -> dict[Path, Cycles]:
+    """What every agent of both shipped teams perceived, per cycle, in a seeded match (the
+    paper's team against the baseline), with the running plan each cycle started from."""
+    from ..match import Match, MatchOptions
+
+    recorded: dict[Path, Cycles] = {}
+    match = Match(MatchOptions(seed=seed, halves=1, half_seconds=seconds,
+                               reuse_unchanged=False))
+    files = [p for team in match.roles.values() for p in team]
+    while not match.sim.finished:
+        report = match.step()
+        for path, step in zip(files, report.steps, strict=True):
+            if step.cycle is not None:
+                recorded.setdefault(path, []).append((step.percept, step.was_running))
+    return recorded
+
+
+# --------------------------------------------------------------------------- variants
+
+
+def measure_variants(agent: CompiledAgent, cycles: Cycles, config: BenchConfig,
+                     prolog: PrologProcess | None) -> dict[str, Any]:
+    """Every variant of one agent on the same cycles."""
+    need = config.warmup + config.cycles
+    replay = [cycles[i % len(cycles)] for i in range(need)]
+    row: dict[str, Any] = {}
+    for selection in Selection:
+        compiled = compile_agent(list(agent.program.files), selection)
+        deliberator = Deliberator(compiled)
+        row[f"multishot-{selection.value}"] = _figure(latency(
+            lambda i, d=deliberator: d.deliberate(*replay[i]), config.cycles, config.warmup))
+    fresh = replay[:config.fresh_cycles + 2]
+    row["fresh-control"] = _figure(latency(
+        lambda i: deliberate_fresh(agent, *fresh[i]), config.fresh_cycles, warmup=2))
+    if prolog is not None:
+        reference = prolog.load(agent)
+        inside = reference.timed_cycles(replay)[config.warmup:]
+        row["prolog-inside"] = _figure(summarize([us / 1000.0 for us in inside]))
+        row["prolog-roundtrip"] = _figure(latency(
+            lambda i: reference.deliberate(*replay[i]), config.cycles, config.warmup))
+    return row
+
+
+def ratios(row: dict[str, Any], base: str) -> dict[str, dict[str, float]]:
+    """Each variant over the base variant, median to median and p99 to p99."""
+    b = row[base]
+    return {name: {"median": round(v["median_ms"] / b["median_ms"], 2),
+                   "p99": round(v["p99_ms"] / b["p99_ms"], 2)}
+            for name, v in row.items() if name != base}
+
+
+def bench_agents(config: BenchConfig, prolog: PrologProcess | None,
+                 say: Callable[[str], None]) -> dict[str, Any]:
+    results: dict[str, Any] = {}
+    paper = compile_agent([str((paths.EXAMPLES_DIR / "paper.lp").relative_to(paths.ROOT))])
+    agents: list[tuple[str, CompiledAgent, Cycles, str]] = [
+        ("examples/paper", paper, sampled_cycles(paper, 500), "sampled admissible percepts")]
+    seconds = max(4.0, (config.warmup + config.cycles) / 30.0)
+    for path, cycles in match_cycles(config.match_seed, seconds).items():
+        name = f"{path.parent.parent.name}/{path.stem}"
+        rel = str(path.relative_to(paths.ROOT))
+        agents.append((name, compile_agent([rel]), cycles, "percepts of a seeded match"))
+    for name, agent, cycles, source in agents:
+        row = measure_variants(agent, cycles, config, prolog)
+        results[name] = {"percepts": source, "variants": row,
+                         "ratio_to_multishot": ratios(row, "multishot-aggregate")}
+        say(f"  {name}: done")
+    return results
+
+
+# --------------------------------------------------------------------------- scaling
+
+
+def _with_budget(seconds: float, prolog: PrologProcess, work: Callable[[], Any]) -> Any:
+    """Run work against the reference; past the budget the process is killed (None)."""
+    timer = threading.Timer(seconds, prolog._process.kill)
+    timer.start()
+    try:
+        return work()
+    except PrologError:
+        return None
+    finally:
+        timer.cancel()
+
+
+def scaling_point(rules: int, cycles: int, prolog_budget: float, with_prolog: bool,
+                  ) -> dict[str, Any]:
+    """One synthetic agent, measured in a fresh process (so memory is its own)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        path = synthetic_agent(rules, Path(tmp))
+        base = rss_mib()
+        start = time.perf_counter()
+        agent = compile_agent([path])
+        deliberator = Deliberator(agent)
+        ground_s = time.perf_counter() - start
+        grounded = rss_mib()
+        space = PerceptSpace(agent.program, 1)
+        replay: Cycles = []
+        for _ in range(cycles + 20):
+            percept = tuple(space.sample() or [])
+            replay.append((percept, deliberator.running))
+            deliberator.cycle(percept)
+        del space
+        engine = Deliberator(agent)
+        lat = latency(lambda i: engine.deliberate(*replay[i]), cycles, warmup=20)
+        point: dict[str, Any] = {
+            "rules": len(agent.program.beliefs) + len(agent.program.desires)
+            + len(agent.program.intentions) + len(agent.program.constraints),
+            "sensed_atoms": len(deliberator.sensed), "plan_instances": len(deliberator.plans),
+            "ground_s": round(ground_s, 3), "multishot": _figure(lat),
+            "rss_mib": round(grounded - base, 1), "prolog": None}
+        if with_prolog:
+            with PrologProcess() as prolog:
+                def run() -> dict[str, Any]:
+                    t0 = time.perf_counter()
+                    reference = prolog.load(agent)
+                    load_s = time.perf_counter() - t0
+                    inside = reference.timed_cycles(replay)[20:]
+                    return {"load_s": round(load_s, 3),
+                            "inside": _figure(summarize([us / 1000.0 for us in inside]))}
+                point["prolog"] = _with_budget(prolog_budget, prolog, run) or "did not finish"
+        return point
+
+
+def bench_scaling(config: BenchConfig, with_prolog: bool,
+                  say: Callable[[str], None]) -> list[dict[str, Any]]:
+    points = []
+    context = multiprocessing.get_context("spawn")
+    for size in config.sizes:
+        with ProcessPoolExecutor(1, mp_context=context) as pool:
+            point = pool.submit(scaling_point, size, config.scaling_cycles,
+                                config.prolog_budget_s, with_prolog).result()
+        point["size"] = size
+        points.append(point)
+        say(f"  {size} rules: done")
+    return points
+
+
+# --------------------------------------------------------------------------- stability
+
+
+def stability_run(cycles: int) -> dict[str, Any]:
+    """The paper's agent for many cycles: latency and memory after 1,000 and at the end."""
+    agent = compile_agent([str(paths.EXAMPLES_DIR / "paper.lp")])
+    replay = sampled_cycles(agent, 1000, seed=3)
+    deliberator = Deliberator(agent)
+    window = min(1000, cycles // 3)
+    times: list[float] = []
+    clock = time.perf_counter
+    marks: dict[str, Any] = {}
+    for i in range(cycles):
+        percept, running = replay[i % len(replay)]
+        start = clock()
+        deliberator.deliberate(percept, running)
+        times.append((clock() - start) * 1000.0)
+        if i + 1 == window:
+            marks["early"] = {"cycle": i + 1, "rss_mib": round(rss_mib(), 2),
+                              **_figure(summarize(times[-window:]))}
+    marks["late"] = {"cycle": cycles, "rss_mib": round(rss_mib(), 2),
+                     **_figure(summarize(times[-window:]))}
+    marks["memory_growth"] = round(marks["late"]["rss_mib"] / marks["early"]["rss_mib"] - 1, 4)
+    return marks
+
+
+# --------------------------------------------------------------------------- speed
+
+
+def bench_speed(config: BenchConfig) -> dict[str, Any]:
+    from soccersim.bench import realtime_factor
+
+    from ..match import MatchOptions, play
+
+    speed: dict[str, Any] = {
+        "world_standing": round(realtime_factor(config.world_seconds, driving=False), 1),
+        "world_driving": round(realtime_factor(config.world_seconds, driving=True), 1)}
+    for label, reuse in (("match_every_frame", False), ("match_reuse_unchanged", True)):
+        result = play(MatchOptions(seed=config.match_seed, halves=1,
+                                   half_seconds=config.match_seconds, reuse_unchanged=reuse))
+        speed[label] = round(result.speed, 2)
+        if reuse:
+            solved = sum(a.solved for a in result.agents)
+            speed["reuse_share"] = round(1 - solved / sum(a.cycles for a in result.agents), 3)
+    return speed
+
+
+# --------------------------------------------------------------------------- the report
+
+
+VARIANTS = ("multishot-aggregate", "multishot-optimize", "fresh-control", "prolog-inside",
+            "prolog-roundtrip")
+
+
+def table(results: dict[str, Any]) -> str:
+    out: list[str] = []
+    add = out.append
+    add(f"bdi bench, {results['date']}, {results['machine']}")
+    add("")
+    add("Per-cycle deliberation latency, median / p99 in ms (ratio of p99 to multishot-aggregate)")
+    add(f"{'agent':<28}" + "".join(f"{v:>22}" for v in VARIANTS))
+    for name, entry in results["agents"].items():
+        cells = []
+        for v in VARIANTS:
+            fig = entry["variants"].get(v)
+            if fig is None:
+                cells.append(f"{'-':>22}")
+                continue
+            r = entry["ratio_to_multishot"].get(v)
+            ratio = f" ({r['p99']:g}x)" if r else ""
+            cells.append(f"{fig['median_ms']:.3f}/{fig['p99_ms']:.3f}{ratio}".rjust(22))
+        add(f"{name:<28}" + "".join(cells))
+    team = results["team_per_frame"]
+    add("")
+    for name, t in team.items():
+        add(f"team {name}: 4 agents deliberate in {t['sum_median_ms']:.3f} ms median, "
+            f"{t['sum_p99_ms']:.3f} ms summed p99 = {t['share_of_frame_p99']:.1%} of a 30 fps frame")
+    add("")
+    add("Scaling (synthetic agents; one process each)")
+    add(f"{'size':>6} {'rules':>6} {'sensed':>7} {'ground s':>9} {'multishot ms':>16} "
+        f"{'RSS MiB':>8} {'prolog load s':>14} {'prolog ms':>16}")
+    for p in results["scaling"]:
+        ms = f"{p['multishot']['median_ms']:.3f}/{p['multishot']['p99_ms']:.3f}"
+        pro = p["prolog"]
+        if isinstance(pro, dict):
+            pl, pm = f"{pro['load_s']:.3f}", (f"{pro['inside']['median_ms']:.3f}/"
+                                               f"{pro['inside']['p99_ms']:.3f}")
+        else:
+            pl, pm = "-", str(pro or "-")
+        add(f"{p['size']:>6} {p['rules']:>6} {p['sensed_atoms']:>7} {p['ground_s']:>9.3f} "
+            f"{ms:>16} {p['rss_mib']:>8.1f} {pl:>14} {pm:>16}")
+    s = results["stability"]
+    add("")
+    add(f"Stability (paper agent): after {s['early']['cycle']} cycles {s['early']['median_ms']:.3f}"
+        f"/{s['early']['p99_ms']:.3f} ms, {s['early']['rss_mib']:.1f} MiB; after "
+        f"{s['late']['cycle']} cycles {s['late']['median_ms']:.3f}/{s['late']['p99_ms']:.3f} ms, "
+        f"{s['late']['rss_mib']:.1f} MiB (memory {s['memory_growth']:+.2%})")
+    sp = results["speed"]
+    add("")
+    add(f"Speed, simulated seconds per wall second: world alone {sp['world_standing']}x "
+        f"(robots driving {sp['world_driving']}x); 4-against-4 match deliberating every frame "
+        f"{sp['match_every_frame']}x; with the unchanged-percept shortcut "
+        f"{sp['match_reuse_unchanged']}x ({sp['reuse_share']:.0%} of cycles reused)")
+    add("")
+    add("Goals")
+    for goal in results["goals"]:
+        add(f"  [{'met' if goal['met'] else 'missed'}] {goal['goal']}: {goal['value']}")
+    add(f"\n(bench took {results['seconds']:.0f} s)")
+    return "\n".join(out)
+
+
+def goals(results: dict[str, Any]) -> list[dict[str, Any]]:
+    found = []
+    teams = {k: v for k, v in results["agents"].items() if not k.startswith("examples/")}
+    if all("prolog-inside" in v["variants"] for v in teams.values()):
+        worst = max(v["ratio_to_multishot"]["prolog-inside"]["p99"] ** -1 for v in teams.values())
+        found.append({"goal": "multishot p99 within 3x Prolog p99 (inside) on the team agents",
+                      "value": f"worst {worst:.2f}x", "met": worst <= 3.0})
+    big = next((p for p in results["scaling"] if p["size"] == 1000), None)
+    if big is not None and isinstance(big["prolog"], dict):
+        r = big["multishot"]["p99_ms"] / big["prolog"]["inside"]["p99_ms"]
+        found.append({"goal": "multishot p99 at most Prolog p99 on 1,000 rules",
+                      "value": f"{r:.2f}x", "met": r <= 1.0})
+    fresh = min(v["ratio_to_multishot"]["fresh-control"]["median"]
+                for v in results["agents"].values())
+    found.append({"goal": "multishot at least 10x faster than a fresh Control",
+                  "value": f"at least {fresh:.1f}x", "met": fresh >= 10})
+    worst_team = max(t["share_of_frame_p99"] for t in results["team_per_frame"].values())
+    found.append({"goal": "a 4-robot team deliberates in under 5% of a 30 fps frame (summed p99)",
+                  "value": f"{worst_team:.1%}", "met": worst_team < 0.05})
+    growth = results["stability"]["memory_growth"]
+    found.append({"goal": "memory after 100,000 cycles within 5% of memory after 1,000",
+                  "value": f"{growth:+.2%}", "met": abs(growth) <= 0.05})
+    speed = results["speed"]["match_every_frame"]
+    found.append({"goal": "a 4-against-4 match at least 20x faster than real time",
+                  "value": f"{speed}x (every frame solved); "
+                           f"{results['speed']['match_reuse_unchanged']}x with the shortcut",
+                  "met": speed >= 20})
+    return found
+
+
+def team_per_frame(agents: dict[str, Any]) -> dict[str, Any]:
+    frame_ms = 1000.0 / 30.0
+    teams: dict[str, Any] = {}
+    for name, entry in agents.items():
+        team = name.split("/")[0]
+        if team == "examples":
+            continue
+        fig = entry["variants"]["multishot-aggregate"]
+        t = teams.setdefault(team, {"sum_median_ms": 0.0, "sum_p99_ms": 0.0})
+        t["sum_median_ms"] += fig["median_ms"]
+        t["sum_p99_ms"] += fig["p99_ms"]
+    for t in teams.values():
+        t["share_of_frame_p99"] = round(t["sum_p99_ms"] / frame_ms, 4)
+        t["sum_median_ms"] = round(t["sum_median_ms"], 4)
+        t["sum_p99_ms"] = round(t["sum_p99_ms"], 4)
+    return teams
+
+
+def run(config: BenchConfig, with_prolog: bool = True,
+        say: Callable[[str], None] = print) -> dict[str, Any]:
+    start = time.perf_counter()
+    results: dict[str, Any] = {
+        "date": datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+        "machine": f"{platform.machine()}, {multiprocessing.cpu_count()} cores, "
+                   f"Python {platform.python_version()}, clingo {clingo.__version__}",
+        "config": asdict(config)}
+    say("agents ...")
+    prolog = PrologProcess() if with_prolog else None
+    try:
+        results["agents"] = bench_agents(config, prolog, say)
+    finally:
+        if prolog is not None:
+            prolog.close()
+    results["team_per_frame"] = team_per_frame(results["agents"])
+    say("scaling ...")
+    results["scaling"] = bench_scaling(config, with_prolog, say)
+    say("stability ...")
+    results["stability"] = stability_run(config.stability_cycles)
+    say("speed ...")
+    results["speed"] = bench_speed(config)
+    results["goals"] = goals(results)
+    results["seconds"] = round(time.perf_counter() - start, 1)
+    return results
+
+
+def main(argv: Sequence[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(prog="python -m bdi.bench", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--quick", action="store_true", help="a tiny configuration (seconds)")
+    parser.add_argument("--out", default="bench/results.json", help="where the JSON goes")
+    parser.add_argument("--no-prolog", action="store_true", help="leave the reference out")
+    args = parser.parse_args(argv)
+    config = BenchConfig.quick() if args.quick else BenchConfig()
+    results = run(config, with_prolog=not args.no_prolog,
+                  say=lambda s: print(s, flush=True))
+    out = Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(results, indent=2) + "\n")
+    print()
+    print(table(results))
+    print(f"\nwritten: {out}")
