@@ -16,7 +16,6 @@ from bdi import paths
 from bdi.cli import main
 from bdi.compiler import CompiledAgent, Selection, compile_agent
 
-
 # Property tests: a few seeded cases in `make test`, many random ones in `make soak`.
 settings.register_profile("fast", max_examples=25, deadline=None, derandomize=True)
 settings.register_profile("soak", max_examples=1000, deadline=None)

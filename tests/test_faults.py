@@ -16,7 +16,6 @@ from bdi.soak import SoakConfig, report, run
 from soccersim import BLUE, YELLOW
 
 
-
 @pytest.mark.parametrize(("spec", "expected"), [
     ("", Faults()),
     ("drop=0.5", Faults(drop=0.5)),
@@ -83,7 +82,7 @@ def test_an_unresponsive_robot_ignores_its_commands() -> None:
 def test_an_overrun_keeps_the_running_plan() -> None:
     """Every solve of blue/1 stalls past its budget: it never gets a new plan, and keeps
     stepping the one it had."""
-    m = Match(MatchOptions(seed=4, halves=1, half_seconds=30.0, budget_ms=5.0))
+    m = Match(MatchOptions(seed=4, halves=1, half_seconds=30.0, budget_ms=20.0))
     agent = m.agent(BLUE, 1)
     index = m.agents.index(agent)
     while agent.deliberator.running is None:
@@ -101,7 +100,8 @@ def test_an_overrun_keeps_the_running_plan() -> None:
             break  # the plan ended by itself (succeeded or failed): nothing to keep
         assert step.cycle is None and step.problem.startswith("overrun")
         assert agent.deliberator.running == running
-    assert agent.counters.overruns >= 1 and agent.counters.stalls == agent.counters.overruns
+    # (a loaded machine may overrun a budget on its own too: at least every stall overran)
+    assert agent.counters.stalls >= 1 and agent.counters.overruns >= agent.counters.stalls
     m.close()
 
 

@@ -227,7 +227,8 @@ def symbol_key(sym: Symbol) -> int:
     """A symbol's identity as a plain int: clingo interns symbols, so equal symbols have the
     same 64-bit representation. Hashing a Symbol is a call into libclingo (about 1 us); a dict
     keyed by this int is ten times faster, which counts on the per-cycle path."""
-    return sym._rep  # type: ignore[attr-defined, no-any-return]  # clingo 5.8's Symbol slot
+    rep: int = sym._rep  # clingo 5.8's Symbol slot
+    return rep
 
 
 class ModelReader:
@@ -282,7 +283,7 @@ class ModelReader:
 
         def ordered(name: str) -> tuple[Any, ...]:
             items = found[name]
-            items.sort(key=lambda pair: pair[0])  # type: ignore[arg-type, return-value]
+            items.sort(key=lambda pair: pair[0])
             return tuple(item for _, item in items)
 
         return Deliberation(ordered("justified"), ordered("applicable"), ordered("reaction"),

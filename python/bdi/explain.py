@@ -26,7 +26,7 @@ from clingo import ast
 from . import paths
 from .compiler import CompiledAgent, compile_agent
 from .errors import BdiError
-from .language import AgentProgram, IntentionRule, RUNNING, body_atoms, variables_in
+from .language import RUNNING, AgentProgram, IntentionRule, body_atoms, variables_in
 
 Symbol = clingo.Symbol
 
@@ -35,7 +35,7 @@ def trace_lines(path: Path) -> Iterator[dict[str, Any]]:
     if not path.is_file():
         raise BdiError.single("read", f"cannot read {path}: no such file")
     opener = gzip.open if path.suffix == ".gz" else open
-    with opener(path, "rt", encoding="utf-8") as f:  # type: ignore[operator]
+    with opener(path, "rt", encoding="utf-8") as f:
         for number, line in enumerate(f, 1):
             try:
                 yield json.loads(line)
@@ -81,10 +81,10 @@ def _binds(lit: ast.AST) -> set[str]:
     if _positive(lit):
         return set(variables_in(lit))
     atom = lit.atom if lit.ast_type == ast.ASTType.Literal else None
-    if atom is not None and atom.ast_type == ast.ASTType.Comparison and len(atom.guards) == 1:
-        if atom.guards[0].comparison == ast.ComparisonOperator.Equal and \
-                atom.term.ast_type == ast.ASTType.Variable:
-            return {atom.term.name}
+    if atom is not None and atom.ast_type == ast.ASTType.Comparison and len(atom.guards) == 1 \
+            and atom.guards[0].comparison == ast.ComparisonOperator.Equal \
+            and atom.term.ast_type == ast.ASTType.Variable:
+        return {atom.term.name}
     if atom is not None and atom.ast_type == ast.ASTType.BodyAggregate and \
             atom.left_guard is not None and atom.left_guard.term.ast_type == \
             ast.ASTType.Variable:
@@ -264,7 +264,7 @@ def _rule_verdict(r: IntentionRule, win: IntentionRule | None, top: int | None,
             return f"- {where}: applied ({shown}) but a reactive rule applied, and those come first"
         if r.reactive:
             return f"- {where}: applied ({shown}) but an earlier reactive rule comes first"
-        best = max(i for _, i in proposals)
+        best = max(i for _, i in proposals if i is not None)
         if top is not None and best < top:
             return f"- {where}: applied ({shown}) but with lower importance ({best} < {top})"
         return f"- {where}: applied ({shown}) at the same importance, but it is a later rule"
@@ -292,4 +292,4 @@ def explain_trace(path: Path, agent: str, cycle: int) -> str:
     return explain_text(compiled, record)
 
 
-__all__ = ["AgentProgram", "RUNNING", "body_atoms", "explain_trace"]
+__all__ = ["RUNNING", "AgentProgram", "body_atoms", "explain_trace"]

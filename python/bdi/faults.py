@@ -23,6 +23,7 @@ from __future__ import annotations
 import re
 import time
 from dataclasses import dataclass, replace
+from typing import Any
 
 import clingo
 import numpy as np
@@ -74,7 +75,7 @@ class Faults:
     @staticmethod
     def parse(spec: str, players: int = 4) -> Faults:
         """``drop=0.3,loss=0.1,...``; bad input raises BdiError naming the item."""
-        faults = Faults()
+        values: dict[str, Any] = {}
         limits = {"drop": (0.0, 0.5), "miss": (0.0, 0.5), "noise": (1.0, 20.0),
                   "delay": (0, 10), "loss": (0.0, 0.2)}
         for item in filter(None, (s.strip() for s in spec.split(","))):
@@ -85,13 +86,13 @@ class Faults:
                     number = int(value) if name == "delay" else float(value)
                     if not low <= number <= high:
                         raise ValueError(f"must be between {low} and {high}")
-                    faults = replace(faults, **{name: number})
+                    values[name] = number
                 elif name == "unresponsive":
                     found = []
                     for one in value.split("+"):
                         robot, _, at = one.partition("@")
                         found.append((*_robot(robot, players), float(at or 0)))
-                    faults = replace(faults, unresponsive=tuple(found))
+                    values["unresponsive"] = tuple(found)
                 elif name == "stall":
                     found = []
                     for one in value.split("+"):
@@ -100,13 +101,13 @@ class Faults:
                         if not 0 <= p <= 1:
                             raise ValueError("the share of stalled cycles is between 0 and 1")
                         found.append((*_robot(robot, players), p))
-                    faults = replace(faults, stall=tuple(found))
+                    values["stall"] = tuple(found)
                 else:
                     raise ValueError("unknown fault (known: drop, miss, noise, delay, loss, "
                                      "unresponsive, stall)")
             except ValueError as exc:
                 raise BdiError.single("faults", f"--faults {item!r}: {exc}") from None
-        return faults
+        return Faults(**values)
 
     @staticmethod
     def mixed(seed: int, players: int = 4) -> Faults:
@@ -131,7 +132,7 @@ def _robot(text: str, players: int) -> tuple[str, int]:
     return match.group(1), int(match.group(2))
 
 
-class StallPropagator:
+class StallPropagator(clingo.Propagator):
     """Makes chosen solves slow: sleeps inside the solve, on a total assignment, when
     ``pending`` says how long. Registered only on agents with a stall fault."""
 

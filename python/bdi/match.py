@@ -225,7 +225,7 @@ class Match:
         share = self.options.faults.stall_share(team, number)
         if share <= 0:
             return None
-        rng = np.random.default_rng([self.options.seed, 0x57A1, BLUE == team, number])
+        rng = np.random.default_rng([self.options.seed, 0x57A1, team == BLUE, number])
         return share, rng
 
     def close(self) -> None:

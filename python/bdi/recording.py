@@ -174,7 +174,7 @@ class Recorder:
         trail.append(point)
         if len(trail) > TRAIL_FRAMES:
             del trail[0]
-        self._row(path + "/trail", "strip", frame, time, strip=list(trail[::3]) + [point],
+        self._row(path + "/trail", "strip", frame, time, strip=[*trail[::3], point],
                   colour=colour)
 
     def observe(self, match: Any, report: Any) -> None:
@@ -282,7 +282,7 @@ class Recorder:
                     hover = {k: v[k] for k in ("justified", "applicable", "selected",
                                                "reactive", "running", "status", "action")}
                     self.rec.send_columns(path, indexes=indexes,
-                                          columns=rr.AnyValues.columns(**hover),
+                                          columns=rr.AnyValues.columns(**hover),  # type: ignore[arg-type]
                                           strict=False)
             elif kind == "text":
                 columns = rr.TextLog.columns(text=v["text"], level=v["level"])

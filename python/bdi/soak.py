@@ -140,8 +140,9 @@ def report(results: dict[str, Any]) -> tuple[str, bool]:
         f"{k.replace('_', ' ')} {v}" for k, v in f["fault_totals"].items()))
     for d in results["determinism"]:
         ok &= d["identical"]
-        lines.append(f"Determinism, seed {d['seed']}, faults {d['faults']}: "
-                     f"{'identical' if d['identical'] else 'DIFFERENT'} traces ({d['bytes']} bytes)")
+        same = "identical" if d["identical"] else "DIFFERENT"
+        lines.append(f"Determinism, seed {d['seed']}, faults {d['faults']}: {same} traces "
+                     f"({d['bytes']} bytes)")
     long = results.get("long_match")
     if long:
         flat = abs(long["memory_growth"]) <= 0.05

@@ -30,7 +30,7 @@ import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import asdict, dataclass
-from datetime import datetime, timezone
+from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 
@@ -123,8 +123,11 @@ def measure_variants(agent: CompiledAgent, cycles: Cycles, config: BenchConfig,
     for selection in Selection:
         compiled = compile_agent(list(agent.program.files), selection)
         deliberator = Deliberator(compiled)
-        row[f"multishot-{selection.value}"] = _figure(latency(
-            lambda i, d=deliberator: d.deliberate(*replay[i]), config.cycles, config.warmup))
+
+        def step(i: int, d: Deliberator = deliberator) -> object:
+            return d.deliberate(*replay[i])
+        row[f"multishot-{selection.value}"] = _figure(latency(step, config.cycles,
+                                                              config.warmup))
     fresh = replay[:config.fresh_cycles + 2]
     row["fresh-control"] = _figure(latency(
         lambda i: deliberate_fresh(agent, *fresh[i]), config.fresh_cycles, warmup=2))
@@ -308,7 +311,8 @@ def table(results: dict[str, Any]) -> str:
     add("")
     for name, t in team.items():
         add(f"team {name}: 4 agents deliberate in {t['sum_median_ms']:.3f} ms median, "
-            f"{t['sum_p99_ms']:.3f} ms summed p99 = {t['share_of_frame_p99']:.1%} of a 30 fps frame")
+            f"{t['sum_p99_ms']:.3f} ms summed p99 = {t['share_of_frame_p99']:.1%} of a 30 fps "
+            "frame")
     add("")
     add("Scaling (synthetic agents; one process each)")
     add(f"{'size':>6} {'rules':>6} {'sensed':>7} {'ground s':>9} {'multishot ms':>16} "
@@ -395,7 +399,7 @@ def run(config: BenchConfig, with_prolog: bool = True,
         say: Callable[[str], None] = print) -> dict[str, Any]:
     start = time.perf_counter()
     results: dict[str, Any] = {
-        "date": datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+        "date": datetime.now(UTC).strftime("%Y-%m-%d %H:%M UTC"),
         "machine": f"{platform.machine()}, {multiprocessing.cpu_count()} cores, "
                    f"Python {platform.python_version()}, clingo {clingo.__version__}",
         "config": asdict(config)}
