@@ -104,6 +104,9 @@ class AgentSummary:
     justified: Counter[str]
     selected: Counter[str]
     counters: dict[str, int]
+    #: per desire, the cycles in which the selected plan came from one of its intention rules
+    #: ("reaction" for reactive rules)
+    intended: Counter[str] = field(default_factory=Counter)
 
 
 @dataclass
@@ -220,6 +223,7 @@ class Match:
         self.events: list[Event] = list(self.sim.start_events)
         self.justified = {a.name: Counter[str]() for a in self.agents}
         self.selected = {a.name: Counter[str]() for a in self.agents}
+        self.intended = {a.name: Counter[str]() for a in self.agents}
 
     def _stall(self, team: str, number: int) -> tuple[float, np.random.Generator] | None:
         share = self.options.faults.stall_share(team, number)
@@ -267,6 +271,7 @@ class Match:
                     self.justified[agent.name][j.desire.name] += 1
                 if d.selected is not None:
                     self.selected[agent.name][d.selected.plan.name] += 1
+                    self.intended[agent.name][_desire_of(agent, d.selected.rule)] += 1
         return FrameReport(frame.index, frame.time, frame.events, tuple(steps), frame.packet)
 
     def run(self, trace: Path | None = None, observer: Observer | None = None,
@@ -319,7 +324,8 @@ class Match:
                 agent.name, path.stem, agent.counters.cycles, agent.deliberator.solved,
                 agent.deliberator.reused, statistics.median(lat) if lat else 0.0,
                 lat[min(len(lat) - 1, int(0.99 * len(lat)))] if lat else 0.0,
-                self.justified[agent.name], self.selected[agent.name], counters))
+                self.justified[agent.name], self.selected[agent.name], counters,
+                self.intended[agent.name]))
         totals = sim.commands.totals()
         return MatchResult(
             dict(sim.referee.score), list(self.events), summaries, sim.frame, sim.world.time,
@@ -328,6 +334,12 @@ class Match:
              "missed": sim.vision.missed},
             {BLUE: self.options.blue, YELLOW: self.options.yellow},
             self.options.faults.describe())
+
+
+def _desire_of(agent: RobotAgent, rule: int) -> str:
+    """The name of the desire an intention rule achieves ("reaction" for a reactive rule)."""
+    goal = agent.agent.program.rule(rule).goal
+    return "reaction" if goal is None else str(goal).split("(")[0]
 
 
 def play(options: MatchOptions, trace: Path | None = None,
@@ -372,15 +384,20 @@ def summary_text(result: MatchResult) -> str:
     for team in (BLUE, YELLOW):
         agents = [a for a in result.agents if a.name.startswith(team)]
         desires: Counter[str] = Counter()
+        intended: Counter[str] = Counter()
         plans: Counter[str] = Counter()
         for a in agents:
             desires.update(a.justified)
+            intended.update(a.intended)
             plans.update(a.selected)
         cycles = sum(a.cycles for a in agents) or 1
         lines.append(f"{team} ({result.teams.get(team, team)}): desires justified, in % of the "
                      "team's cycles")
         lines.append("  " + ", ".join(f"{d} {100 * n / cycles:.1f}%"
                                       for d, n in desires.most_common()))
+        lines.append(f"{team}: desires whose intention was selected, in % of the team's cycles")
+        lines.append("  " + ", ".join(f"{d} {100 * n / cycles:.1f}%"
+                                      for d, n in intended.most_common()))
         lines.append(f"{team}: plans selected, in % of the team's cycles")
         lines.append("  " + ", ".join(f"{p} {100 * n / cycles:.1f}%"
                                       for p, n in plans.most_common()))

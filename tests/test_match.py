@@ -1,0 +1,38 @@
+"""`bdi match` as `make match` runs it: what the summary says and what the run folder holds."""
+
+from __future__ import annotations
+
+import gzip
+import json
+import re
+from pathlib import Path
+
+
+def test_match_with_a_run_folder(bdi, tmp_path: Path) -> None:
+    out = tmp_path / "run"
+    run = bdi("match", "--seed", "1", "--halves", "2", "--half-seconds", "2", "--out", str(out))
+    assert run.code == 0, run.err
+    text = run.out
+    assert re.search(r"^Final score: paper \(blue\) \d+ - \d+ baseline \(yellow\)$", text, re.M)
+    assert re.search(r"Restarts: \d+ kick-offs", text)
+    for agent in ("blue/0", "blue/3", "yellow/0", "yellow/3"):  # cycles and latency per agent
+        assert re.search(rf"^{agent}\s+\S+\s+120\s+\d+\s+\d+\.\d+\s+\d+\.\d+$", text, re.M), text
+    assert "blue (paper): desires justified" in text
+    assert "blue: desires whose intention was selected" in text
+    assert "blue: plans selected" in text and "guard" in text
+    assert f"Trace: {out / 'trace.jsonl.gz'}" in text
+    assert f"Recording: {out / 'match.rrd'}" in text and "rerun" in text
+    assert (out / "match.rrd").stat().st_size > 0
+    assert (out / "summary.txt").read_text().startswith("Final score:")
+    with gzip.open(out / "trace.jsonl.gz", "rt") as f:
+        header = json.loads(f.readline())
+        first = json.loads(f.readline())
+    assert header["trace"] == "bdi match" and header["faults"] == "none"
+    assert {"percept", "justified", "applicable", "selected", "running", "action"} <= set(first)
+
+
+def test_bad_match_arguments(bdi) -> None:
+    run = bdi("match", "--blue", "nobody", "--half-seconds", "1")
+    assert run.code == 2 and "no team 'nobody'" in run.err and "shipped: baseline, paper" in run.err
+    run = bdi("match", "--faults", "drop=0.9", "--half-seconds", "1")
+    assert run.code == 2 and "--faults 'drop=0.9'" in run.err
