@@ -103,6 +103,7 @@ def lexical_problems(path: str, text: str, allow_empty: bool = False) -> None:
     ASCII in code (clingo's names are ASCII; strings and comments may hold any), an integer
     clingo would wrap, nesting deeper than MAX_NESTING, and (unless allowed) a file that holds
     no statement at all."""
+    _unterminated(path, text)
     code = _code_only(text)
     for offset, c in enumerate(code):
         if ord(c) > 127:
@@ -128,6 +129,34 @@ def lexical_problems(path: str, text: str, allow_empty: bool = False) -> None:
     if not allow_empty and not code.strip():
         raise BdiError.single("read", f"{path} holds no statement: an agent file needs at least "
                                       "one rule, fact or declaration", Location(path, 1, 1))
+
+
+def _unterminated(path: str, text: str) -> None:
+    """A string that does not end on its line, or a block comment that never ends: clingo's
+    message about them quotes the rest of the text cut at a byte count, which can split a
+    UTF-8 character and make clingo itself fail; say it here instead."""
+    i, n = 0, len(text)
+    while i < n:
+        c = text[i]
+        if text.startswith("%*", i):
+            end = text.find("*%", i + 2)
+            if end < 0:
+                raise BdiError.single("syntax", "a block comment %* ... that never ends (*%)",
+                                      Location(path, *_position(text, i)))
+            i = end + 2
+        elif c == "%":
+            end = text.find("\n", i)
+            i = n if end < 0 else end
+        elif c == '"':
+            k = i + 1
+            while k < n and text[k] not in '"\n':
+                k += 2 if text[k] == "\\" else 1
+            if k >= n or text[k] != '"':
+                raise BdiError.single("syntax", "a string that does not end on its line",
+                                      Location(path, *_position(text, i)))
+            i = k + 1
+        else:
+            i += 1
 
 
 def includes_of(path: str, text: str) -> list[Include]:

@@ -54,7 +54,7 @@ class BenchConfig:
     fresh_cycles: int = 200  # a fresh Control per cycle is slow: fewer cycles
     sizes: tuple[int, ...] = (10, 100, 1000, 10000)
     scaling_cycles: int = 500
-    prolog_budget_s: float = 60.0  # per scaling size; past it the reference "did not finish"
+    prolog_budget_s: float = 100.0  # per scaling size; past it the reference "did not finish"
     stability_cycles: int = 100_000
     world_seconds: float = 120.0
     match_seconds: float = 60.0
@@ -214,10 +214,16 @@ def scaling_point(rules: int, cycles: int, prolog_budget: float, with_prolog: bo
                     t0 = time.perf_counter()
                     reference = prolog.load(agent)
                     load_s = time.perf_counter() - t0
-                    inside = reference.timed_cycles(replay)[20:]
-                    return {"load_s": round(load_s, 3),
+                    t0 = time.perf_counter()
+                    reference.deliberate(*replay[0])  # one cycle first: is it slow?
+                    if time.perf_counter() - t0 > 1.0:  # then that cycle is the figure
+                        inside = [reference.last_micros]
+                    else:
+                        inside = reference.timed_cycles(replay)[20:]
+                    return {"load_s": round(load_s, 3), "cycles": len(inside),
                             "inside": _figure(summarize([us / 1000.0 for us in inside]))}
-                point["prolog"] = _with_budget(prolog_budget, prolog, run) or "did not finish"
+                point["prolog"] = _with_budget(prolog_budget, prolog, run) or \
+                    f"no cycle in {prolog_budget:.0f} s"
         return point
 
 
@@ -316,17 +322,19 @@ def table(results: dict[str, Any]) -> str:
     add("")
     add("Scaling (synthetic agents; one process each)")
     add(f"{'size':>6} {'rules':>6} {'sensed':>7} {'ground s':>9} {'multishot ms':>16} "
-        f"{'RSS MiB':>8} {'prolog load s':>14} {'prolog ms':>16}")
+        f"{'RSS MiB':>8} {'prolog load s':>14} {'prolog ms':>20}")
     for p in results["scaling"]:
         ms = f"{p['multishot']['median_ms']:.3f}/{p['multishot']['p99_ms']:.3f}"
         pro = p["prolog"]
         if isinstance(pro, dict):
             pl, pm = f"{pro['load_s']:.3f}", (f"{pro['inside']['median_ms']:.3f}/"
                                                f"{pro['inside']['p99_ms']:.3f}")
+            if pro["cycles"] < 10:
+                pm = f"{pro['inside']['median_ms']:.0f} ({pro['cycles']} cycle)"
         else:
             pl, pm = "-", str(pro or "-")
         add(f"{p['size']:>6} {p['rules']:>6} {p['sensed_atoms']:>7} {p['ground_s']:>9.3f} "
-            f"{ms:>16} {p['rss_mib']:>8.1f} {pl:>14} {pm:>16}")
+            f"{ms:>16} {p['rss_mib']:>8.1f} {pl:>14} {pm:>20}")
     s = results["stability"]
     add("")
     add(f"Stability (paper agent): after {s['early']['cycle']} cycles {s['early']['median_ms']:.3f}"
@@ -358,7 +366,7 @@ def goals(results: dict[str, Any]) -> list[dict[str, Any]]:
     if big is not None and isinstance(big["prolog"], dict):
         r = big["multishot"]["p99_ms"] / big["prolog"]["inside"]["p99_ms"]
         found.append({"goal": "multishot p99 at most Prolog p99 on 1,000 rules",
-                      "value": f"{r:.2f}x", "met": r <= 1.0})
+                      "value": f"{r:.2g}x", "met": r <= 1.0})
     fresh = min(v["ratio_to_multishot"]["fresh-control"]["median"]
                 for v in results["agents"].values())
     found.append({"goal": "multishot at least 10x faster than a fresh Control",
