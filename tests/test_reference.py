@@ -222,3 +222,15 @@ def test_one_process_serves_many_agents(prolog: PrologProcess, write) -> None:
     sel2 = second.deliberate(atoms("u."), None).selected
     assert sel1 is not None and sel2 is not None
     assert (str(sel1.plan), str(sel2.plan)) == ("a", "b")
+
+
+def test_constants_agree_wherever_they_stand(bdi, write) -> None:
+    """A #const in a body, a plan and an importance (a role file setting a team's lane):
+    clingo's parser gives a bare constant as a symbol, which the translation must replace too."""
+    path = write("#const lane = left.\n#const imp = 3.\nl(left;right).\n"
+                 "#external at(L) : l(L).\n#external u.\n"
+                 "desire(d, imp) :- at(lane).\ndesire(e, 1) :- u.\n"
+                 "intention(d, go(lane)) :- u.\nintention(e, go(right)) :- at(lane).\n")
+    run = bdi("compare", path, "--exhaustive", "--format", "json")
+    assert run.code == 0, run.out + run.err
+    assert json.loads(run.out)["disagreements"] == 0

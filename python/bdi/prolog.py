@@ -130,6 +130,9 @@ class _Rule:
             if not node.arguments and node.name in self.constants:
                 return self.arithmetic(self.constants[node.name])
             return any(self.arithmetic(a) for a in node.arguments)
+        if t == ast.ASTType.SymbolicTerm and node.symbol.type == clingo.SymbolType.Function \
+                and not node.symbol.arguments and node.symbol.name in self.constants:
+            return self.arithmetic(self.constants[node.symbol.name])
         return False
 
     def term(self, node: ast.AST) -> str:
@@ -137,7 +140,11 @@ class _Rule:
         if t == ast.ASTType.Variable:
             return self.var(node.name)
         if t == ast.ASTType.SymbolicTerm:
-            return symbol_term(node.symbol)
+            sym = node.symbol
+            if sym.type == clingo.SymbolType.Function and not sym.arguments \
+                    and sym.name in self.constants:  # a #const, as clingo's parser gives it
+                return self.term(self.constants[sym.name])
+            return symbol_term(sym)
         if t == ast.ASTType.Function:
             if node.external:
                 raise _unsupported(node, "an @-function (external Python call)")
