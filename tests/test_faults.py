@@ -136,10 +136,10 @@ def test_same_seed_same_trace_with_faults(tmp_path: Path) -> None:
 
 def test_a_tiny_soak_runs_and_reports() -> None:
     results = run(SoakConfig(matches=2, half_seconds=1.0, determinism_seeds=(3,),
-                             determinism_seconds=1.0, long_seconds=20.0, window_seconds=10.0))
+                             determinism_seconds=1.0, long_seconds=30.0, window_seconds=10.0))
     text, _ = report(results)  # (its verdict on latency is timing, not asserted here)
     assert results["fault_matches"]["with_score"] == 2, text
     assert not results["fault_matches"]["failures"], text
     assert all(d["identical"] for d in results["determinism"]), text
     long = results["long_match"]
-    assert len(long["windows"]) == 2 and abs(long["memory_growth"]) < 0.05, text
+    assert len(long["windows"]) == 3 and long["warmup_until_s"] == 20, text

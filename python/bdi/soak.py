@@ -35,6 +35,9 @@ from .bench.suite import rss_mib
 from .faults import Faults
 from .match import Match, MatchOptions, fault_counters, play
 
+#: windows of the long match that are warm-up (memory and latency are compared after them)
+WARMUP_WINDOWS = 2
+
 
 @dataclass(frozen=True)
 class SoakConfig:
@@ -121,10 +124,14 @@ def run_long_match(config: SoakConfig) -> dict[str, Any]:
     finally:
         match.close()
     wall = time.perf_counter() - start
-    first, last = windows[0], windows[-1]
+    # The first windows fill bounded caches (interned percept atoms, the model reader's
+    # entries, Python's allocator arenas); growth is measured from the end of the warm-up.
+    first, last = windows[min(WARMUP_WINDOWS, len(windows) - 1) - 1], windows[-1]
     return {"simulated_s": config.long_seconds, "wall_s": round(wall, 1),
             "score": dict(match.sim.referee.score), "windows": windows,
+            "warmup_until_s": first["until_s"],
             "memory_growth": round(last["rss_mib"] / first["rss_mib"] - 1, 4),
+            "memory_growth_from_start": round(last["rss_mib"] / windows[0]["rss_mib"] - 1, 4),
             "latency_growth": round(last["median_ms"] / first["median_ms"] - 1, 4)}
 
 
@@ -149,11 +156,14 @@ def report(results: dict[str, Any]) -> tuple[str, bool]:
         flat = abs(long["memory_growth"]) <= 0.05
         steady = long["latency_growth"] <= 0.10
         ok &= flat and steady
+        w = {x["until_s"]: x for x in long["windows"]}
+        first, last = w[long["warmup_until_s"]], long["windows"][-1]
         lines.append(f"Long match: {long['simulated_s']:.0f} simulated s in {long['wall_s']} s; "
-                     f"memory {long['windows'][0]['rss_mib']} -> {long['windows'][-1]['rss_mib']}"
-                     f" MiB ({long['memory_growth']:+.1%}, {'flat' if flat else 'GROWING'}); "
-                     f"median latency {long['windows'][0]['median_ms']} -> "
-                     f"{long['windows'][-1]['median_ms']} ms ({long['latency_growth']:+.1%})")
+                     f"after {long['warmup_until_s']} s of warm-up memory {first['rss_mib']} -> "
+                     f"{last['rss_mib']} MiB ({long['memory_growth']:+.1%}, "
+                     f"{'flat' if flat else 'GROWING'}; {long['memory_growth_from_start']:+.1%} "
+                     f"from the first window), median latency {first['median_ms']} -> "
+                     f"{last['median_ms']} ms ({long['latency_growth']:+.1%})")
     lines.append(f"Soak {'passed' if ok else 'FAILED'} in {results['seconds']:.0f} s")
     return "\n".join(lines), ok
 
