@@ -231,6 +231,19 @@ def symbol_key(sym: Symbol) -> int:
     return rep
 
 
+_TEXT: dict[int, str] = {}
+
+
+def symbol_text(sym: Symbol) -> str:
+    """``str(sym)``, remembered: printing a symbol is a call into libclingo, and traces and
+    recordings print the same few hundred symbols every cycle."""
+    key = symbol_key(sym)
+    text = _TEXT.get(key)
+    if text is None:
+        text = _TEXT[key] = str(sym)
+    return text
+
+
 class ModelReader:
     """``read_model`` for one Control, remembering what each shown atom means: after the first
     cycles a model is read with one dict look-up per shown atom, and sorted by keys computed

@@ -28,7 +28,7 @@ from soccersim.referee import Event
 
 from . import paths
 from .compiler import CompiledAgent, compile_agent
-from .engine import SolveWatchdog
+from .engine import SolveWatchdog, symbol_text
 from .errors import BdiError
 from .executive.agent import CommandPacer, RobotAgent, Step
 from .executive.sensorial import SensorialConfig, TeamView
@@ -154,17 +154,17 @@ def trace_record(frame: int, now: float, agent: RobotAgent, step: Step) -> dict[
     record: dict[str, Any] = {
         "frame": frame, "time": round(now, 4), "agent": agent.name,
         "cycle": agent.counters.cycles,
-        "percept": sorted(str(a) for a in step.percept),
+        "percept": sorted(symbol_text(a) for a in step.percept),
     }
-    record["was_running"] = None if step.was_running is None else str(step.was_running)
+    record["was_running"] = None if step.was_running is None else symbol_text(step.was_running)
     if cycle is not None:
         record.update(deliberation_json(agent.agent.program, cycle.deliberation))
-        record["running"] = None if cycle.running is None else str(cycle.running)
+        record["running"] = None if cycle.running is None else symbol_text(cycle.running)
         record["sent"] = cycle.sent
     else:
         record.update({"reaction": None, "justified": [], "applicable": [], "selected": None,
                        "running": None if agent.deliberator.running is None
-                       else str(agent.deliberator.running), "sent": False})
+                       else symbol_text(agent.deliberator.running), "sent": False})
     record["status"] = step.status
     record["action"] = str(step.action)
     record["commanded"] = step.commanded

@@ -37,6 +37,7 @@ import rerun.blueprint as rrb
 from soccersim import BLUE
 from soccersim.config import WorldConfig
 
+from .engine import symbol_text
 from .executive.geometry import FieldGeometry
 
 TEAM_COLOURS = {"blue": (60, 120, 255), "yellow": (240, 200, 40)}
@@ -202,7 +203,8 @@ class Recorder:
                       value=agent.counters.latencies_ms[-1] if agent.counters.latencies_ms
                       else 0.0)
             now_justified = {} if step.cycle is None else {
-                str(j.desire): float(j.importance) for j in step.cycle.deliberation.justified}
+                symbol_text(j.desire): float(j.importance)
+                for j in step.cycle.deliberation.justified}
             known = self.desires[name]
             known.update(now_justified)
             for desire in known:  # a gap, not a ramp, while a desire is not justified
@@ -236,18 +238,21 @@ class Recorder:
     def _mind(agent: Any, step: Any) -> dict[str, str]:
         cycle = step.cycle
         if cycle is None:
+            running = agent.deliberator.running
             return {"justified": "", "applicable": "", "selected": "(percept refused)",
-                    "reactive": "", "running": str(agent.deliberator.running),
+                    "reactive": "", "running": "None" if running is None else symbol_text(running),
                     "status": step.status, "action": str(step.action),
                     "problem": step.problem}
         d = cycle.deliberation
         selected = d.selected
         return {
-            "justified": ", ".join(f"{j.desire}:{j.importance}" for j in d.justified),
-            "applicable": ", ".join(f"{a.plan}:{a.importance}@{a.rule}" for a in d.applicable),
-            "selected": "nothing" if selected is None else str(selected.plan),
+            "justified": ", ".join(f"{symbol_text(j.desire)}:{j.importance}"
+                                   for j in d.justified),
+            "applicable": ", ".join(f"{symbol_text(a.plan)}:{a.importance}@{a.rule}"
+                                    for a in d.applicable),
+            "selected": "nothing" if selected is None else symbol_text(selected.plan),
             "reactive": "yes" if d.reaction is not None else "no",
-            "running": "none" if cycle.running is None else str(cycle.running),
+            "running": "none" if cycle.running is None else symbol_text(cycle.running),
             "status": step.status,
             "action": str(step.action),
             "problem": step.problem,

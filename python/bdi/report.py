@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from .engine import Cycle, Deliberation
+from .engine import Cycle, Deliberation, symbol_text
 from .language import AgentProgram
 
 
@@ -18,13 +18,13 @@ def deliberation_json(program: AgentProgram, d: Deliberation) -> dict[str, Any]:
     selected = d.selected
     return {
         "reaction": None if reaction is None else {
-            "plan": str(reaction.plan), "rule": rule_ref(program, reaction.rule)},
-        "justified": [{"desire": str(j.desire), "importance": j.importance}
+            "plan": symbol_text(reaction.plan), "rule": rule_ref(program, reaction.rule)},
+        "justified": [{"desire": symbol_text(j.desire), "importance": j.importance}
                       for j in d.justified],
-        "applicable": [{"plan": str(a.plan), "importance": a.importance,
+        "applicable": [{"plan": symbol_text(a.plan), "importance": a.importance,
                         "rule": rule_ref(program, a.rule)} for a in d.applicable],
         "selected": None if selected is None else {
-            "plan": str(selected.plan), "importance": selected.importance,
+            "plan": symbol_text(selected.plan), "importance": selected.importance,
             "rule": rule_ref(program, selected.rule), "kind": selected.kind},
     }
 
@@ -33,6 +33,6 @@ def cycle_json(program: AgentProgram, cycle: Cycle) -> dict[str, Any]:
     return {
         "cycle": cycle.number,
         **deliberation_json(program, cycle.deliberation),
-        "running": None if cycle.running is None else str(cycle.running),
+        "running": None if cycle.running is None else symbol_text(cycle.running),
         "sent": cycle.sent,
     }
