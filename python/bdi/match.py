@@ -371,10 +371,10 @@ def summary_text(result: MatchResult) -> str:
     lines.append(f"Played {result.simulated_seconds:.0f} simulated seconds ({result.frames} "
                  f"frames) in {result.wall_seconds:.1f} s: {result.speed:.1f} x real time")
     lines.append("")
-    lines.append(f"{'agent':<10} {'role':<14} {'cycles':>7} {'solved':>7} {'median ms':>10} "
+    lines.append(f"{'agent':<10} {'role':<17} {'cycles':>7} {'solved':>7} {'median ms':>10} "
                  f"{'p99 ms':>8}")
     for a in result.agents:
-        lines.append(f"{a.name:<10} {a.role:<14} {a.cycles:>7} {a.solved:>7} "
+        lines.append(f"{a.name:<10} {a.role:<17} {a.cycles:>7} {a.solved:>7} "
                      f"{a.median_ms:>10.3f} {a.p99_ms:>8.3f}")
     all_lat = [a.median_ms for a in result.agents]
     if all_lat:
