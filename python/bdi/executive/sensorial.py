@@ -88,11 +88,14 @@ class TeamView:
         self.robots: dict[Key, Estimate] = {}
         self.now = 0.0
         self._names: dict[tuple[Key, int], str] = {}
+        #: what every agent of the team sees this frame, made once per frame
+        self._frame: tuple[float, Seen | None, dict[Key, Seen | None]] | None = None
 
     # -- the world model
     def update(self, packet: VisionPacket | None, now: float) -> None:
         """Take a packet (None for a lost frame) at time ``now``."""
         self.now = now
+        self._frame = None
         if packet is None:
             return
         d = self.d
@@ -141,8 +144,10 @@ class TeamView:
         cfg, geo = self.config, self.geometry
         atoms: list[clingo.Symbol] = []
         zone, lane = geo.zone, geo.lane
-        ball = self.seen_ball()
-        robots = {key: self.seen_robot(key) for key in self.keys()}
+        if self._frame is None or self._frame[0] != self.now:
+            self._frame = (self.now, self.seen_ball(),
+                           {key: self.seen_robot(key) for key in self.keys()})
+        _, ball, robots = self._frame
         ball_name = "ball"
         # where everything is, or that it is stale or lost
         if ball is None:
@@ -165,7 +170,8 @@ class TeamView:
                 atoms.append(atom("stale", name))
         # the ball and the robots around it
         if ball is not None:
-            distances = {key: (seen.point - ball.point).norm()
+            bx, by = ball.point.x, ball.point.y
+            distances = {key: math.hypot(seen.point.x - bx, seen.point.y - by)
                          for key, seen in robots.items() if seen is not None}
             for key, dist in distances.items():
                 bucket = "near" if dist < cfg.near else "mid" if dist < cfg.mid else "far"
@@ -215,14 +221,16 @@ class TeamView:
 def blocked(start: Point, end: Point, others: Iterable[Point], margin: float) -> bool:
     """Whether some point lies within ``margin`` of the segment start-end, between its ends
     (ignoring the last ``margin`` before the end: the target itself stands there)."""
-    way = end - start
-    length = way.norm()
+    sx, sy = start.x, start.y
+    wx, wy = end.x - sx, end.y - sy
+    length = math.hypot(wx, wy)
     if length < 1e-6:
         return False
-    u = way.scale(1 / length)
+    ux, uy = wx / length, wy / length  # plain floats: this runs for every robot, every frame
+    limit = length - margin
     for p in others:
-        rel = p - start
-        along = rel.dot(u)
-        if 0.0 < along < length - margin and abs(u.cross(rel)) < margin:
+        rx, ry = p.x - sx, p.y - sy
+        along = rx * ux + ry * uy
+        if 0.0 < along < limit and abs(ux * ry - uy * rx) < margin:
             return True
     return False
