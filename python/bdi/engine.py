@@ -190,37 +190,12 @@ class SolveWatchdog:
 
 # --------------------------------------------------------------------------- reading models
 
-_RESULT_NAMES = {"justified", "applicable", "reaction", "selected", "inadmissible"}
-
 
 def read_model(symbols: Iterable[Symbol], beliefs: tuple[Symbol, ...] | None = None,
                ) -> Deliberation:
-    """Turn the shown atoms of a model (show.lp) into a Deliberation, sorted as documented."""
-    justified: list[Justified] = []
-    applicable: list[Applicable] = []
-    reactions: list[Reaction] = []
-    violations: list[Violation] = []
-    selected: Selected | None = None
-    for sym in symbols:
-        name, args = sym.name, sym.arguments
-        if name == "applicable":
-            applicable.append(Applicable(args[0], args[1].number, args[2].number))
-        elif name == "justified":
-            justified.append(Justified(args[0], args[1].number))
-        elif name == "selected":
-            imp = args[1]
-            importance = imp.number if imp.type == clingo.SymbolType.Number else None
-            selected = Selected(args[0], importance, args[2].number)
-        elif name == "reaction":
-            reactions.append(Reaction(args[0], args[1].number))
-        elif name == "inadmissible":
-            violations.append(Violation(args[0].number, tuple(args[1].arguments)))
-    justified.sort(key=lambda j: (str(j.desire), j.importance))
-    applicable.sort(key=lambda a: (a.rule, a.plan, a.importance))
-    reactions.sort(key=lambda r: (r.rule, r.plan))
-    violations.sort(key=lambda v: (v.constraint, v.bindings))
-    return Deliberation(tuple(justified), tuple(applicable), tuple(reactions), selected,
-                        tuple(violations), beliefs)
+    """Turn the shown atoms of a model (show.lp) into a Deliberation, sorted as documented
+    (a one-off ModelReader: plans in clingo's term order)."""
+    return ModelReader(()).read(symbols, beliefs)
 
 
 def symbol_key(sym: Symbol) -> int:
