@@ -224,6 +224,8 @@ class Match:
         self.justified = {a.name: Counter[str]() for a in self.agents}
         self.selected = {a.name: Counter[str]() for a in self.agents}
         self.intended = {a.name: Counter[str]() for a in self.agents}
+        #: (agent, rule index) -> the desire that rule achieves, for ``intended``
+        self._desires: dict[tuple[str, int], str] = {}
 
     def _stall(self, team: str, number: int) -> tuple[float, np.random.Generator] | None:
         share = self.options.faults.stall_share(team, number)
@@ -231,6 +233,16 @@ class Match:
             return None
         rng = np.random.default_rng([self.options.seed, 0x57A1, team == BLUE, number])
         return share, rng
+
+    def _desire_of(self, agent: RobotAgent, rule: int) -> str:
+        """The name of the desire an intention rule achieves ("reaction" for a reactive rule),
+        printed from the rule's AST once per rule rather than every cycle."""
+        key = (agent.name, rule)
+        name = self._desires.get(key)
+        if name is None:
+            goal = agent.agent.program.rule(rule).goal
+            name = self._desires[key] = "reaction" if goal is None else str(goal).split("(")[0]
+        return name
 
     def close(self) -> None:
         if self.watchdog is not None:
@@ -271,7 +283,7 @@ class Match:
                     self.justified[agent.name][j.desire.name] += 1
                 if d.selected is not None:
                     self.selected[agent.name][d.selected.plan.name] += 1
-                    self.intended[agent.name][_desire_of(agent, d.selected.rule)] += 1
+                    self.intended[agent.name][self._desire_of(agent, d.selected.rule)] += 1
         return FrameReport(frame.index, frame.time, frame.events, tuple(steps), frame.packet)
 
     def run(self, trace: Path | None = None, observer: Observer | None = None,
@@ -334,12 +346,6 @@ class Match:
              "missed": sim.vision.missed},
             {BLUE: self.options.blue, YELLOW: self.options.yellow},
             self.options.faults.describe())
-
-
-def _desire_of(agent: RobotAgent, rule: int) -> str:
-    """The name of the desire an intention rule achieves ("reaction" for a reactive rule)."""
-    goal = agent.agent.program.rule(rule).goal
-    return "reaction" if goal is None else str(goal).split("(")[0]
 
 
 def play(options: MatchOptions, trace: Path | None = None,
