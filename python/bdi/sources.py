@@ -26,8 +26,12 @@ class Include:
 _INCLUDE = re.compile(r'#include\s*(?:"((?:[^"\\]|\\.)*)"|<([^>]*)>)\s*\.')
 
 
-def _code_only(text: str) -> str:
-    """Blank out comments and strings (keeping offsets and newlines) so directives can be found."""
+def _code_only(path: str, text: str) -> str:
+    """Blank out comments and strings (keeping offsets and newlines) so directives can be found.
+
+    A string that does not end on its line, or a block comment that never ends, is refused
+    here: clingo's message about them quotes the rest of the text cut at a byte count, which
+    can split a UTF-8 character and make clingo itself fail."""
     out = list(text)
     i, n = 0, len(text)
     while i < n:
@@ -35,7 +39,10 @@ def _code_only(text: str) -> str:
         if c == "%":
             if text.startswith("%*", i):
                 end = text.find("*%", i + 2)
-                end = n if end < 0 else end + 2
+                if end < 0:
+                    raise BdiError.single("syntax", "a block comment %* ... that never ends (*%)",
+                                          Location(path, *_position(text, i)))
+                end += 2
             else:
                 end = text.find("\n", i)
                 end = n if end < 0 else end
@@ -46,8 +53,11 @@ def _code_only(text: str) -> str:
         elif c == '"':
             # keep the quotes of #include "file" so the directive stays recognisable
             k = i + 1
-            while k < n and text[k] != '"':
+            while k < n and text[k] not in '"\n':
                 k += 2 if text[k] == "\\" else 1
+            if k >= n or text[k] != '"':
+                raise BdiError.single("syntax", "a string that does not end on its line",
+                                      Location(path, *_position(text, i)))
             if not text[:i].rstrip().endswith("#include"):
                 for j in range(i + 1, min(k, n)):
                     if out[j] != "\n":
@@ -103,8 +113,7 @@ def lexical_problems(path: str, text: str, allow_empty: bool = False) -> None:
     ASCII in code (clingo's names are ASCII; strings and comments may hold any), an integer
     clingo would wrap, nesting deeper than MAX_NESTING, and (unless allowed) a file that holds
     no statement at all."""
-    _unterminated(path, text)
-    code = _code_only(text)
+    code = _code_only(path, text)
     for offset, c in enumerate(code):
         if ord(c) > 127:
             raise BdiError.single(
@@ -131,36 +140,8 @@ def lexical_problems(path: str, text: str, allow_empty: bool = False) -> None:
                                       "one rule, fact or declaration", Location(path, 1, 1))
 
 
-def _unterminated(path: str, text: str) -> None:
-    """A string that does not end on its line, or a block comment that never ends: clingo's
-    message about them quotes the rest of the text cut at a byte count, which can split a
-    UTF-8 character and make clingo itself fail; say it here instead."""
-    i, n = 0, len(text)
-    while i < n:
-        c = text[i]
-        if text.startswith("%*", i):
-            end = text.find("*%", i + 2)
-            if end < 0:
-                raise BdiError.single("syntax", "a block comment %* ... that never ends (*%)",
-                                      Location(path, *_position(text, i)))
-            i = end + 2
-        elif c == "%":
-            end = text.find("\n", i)
-            i = n if end < 0 else end
-        elif c == '"':
-            k = i + 1
-            while k < n and text[k] not in '"\n':
-                k += 2 if text[k] == "\\" else 1
-            if k >= n or text[k] != '"':
-                raise BdiError.single("syntax", "a string that does not end on its line",
-                                      Location(path, *_position(text, i)))
-            i = k + 1
-        else:
-            i += 1
-
-
 def includes_of(path: str, text: str) -> list[Include]:
-    code = _code_only(text)
+    code = _code_only(path, text)
     found: list[Include] = []
     for match in _INCLUDE.finditer(code):
         line, column = _position(text, match.start())
