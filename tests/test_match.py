@@ -41,8 +41,9 @@ def test_bad_match_arguments(bdi) -> None:
 def test_a_tiny_tournament(capsys) -> None:  # type: ignore[no-untyped-def]
     from bdi.tournament import main
 
-    assert main(["--matches", "2", "--halves", "1", "--half-seconds", "1"]) == 0
+    assert main(["--matches", "2", "--halves", "1", "--half-seconds", "1",
+                 "--first-seed", "7"]) == 0
     out = capsys.readouterr().out
-    assert re.search(r"^seed   0: paper \d+ - \d+ baseline", out, re.M)
+    assert re.findall(r"^seed +(\d+): paper \d+ - \d+ baseline", out, re.M) == ["7", "8"]
     assert re.search(r"2 matches: \d won, \d drawn, \d lost; goals \d+ - \d+", out)
     assert "blue plans selected (cycles): " in out and "guard" in out

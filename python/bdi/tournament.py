@@ -2,9 +2,11 @@
 selected over all of them.
 
     .venv/bin/python -m bdi.tournament [--blue paper] [--yellow baseline] [--matches 20]
-                                       [--halves 2] [--half-seconds 300]
+                                       [--halves 2] [--half-seconds 300] [--first-seed 0]
 
-Matches are played two at a time (one process each); seeds are 0 .. matches-1. Prints one line
+Matches are played two at a time (one process each); seeds are first-seed ..
+first-seed + matches - 1 (seeds other than the README's 0 .. 19 check a result on matches
+that played no part in choosing the rules). Prints one line
 per match, the totals, every plan the blue team selected and every desire whose intention it
 selected, with the number of cycles each was selected in.
 """
@@ -56,10 +58,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--matches", type=int, default=20)
     parser.add_argument("--halves", type=int, default=2)
     parser.add_argument("--half-seconds", type=float, default=300.0)
+    parser.add_argument("--first-seed", type=int, default=0)
     args = parser.parse_args(argv)
     with ProcessPoolExecutor(2) as pool:
         futures = [pool.submit(play_one, args.blue, args.yellow, seed, args.halves,
-                               args.half_seconds) for seed in range(args.matches)]
+                               args.half_seconds)
+                   for seed in range(args.first_seed, args.first_seed + args.matches)]
         played = [f.result() for f in futures]
     wins = draws = losses = 0
     plans: Counter[str] = Counter()
