@@ -6,11 +6,12 @@ from __future__ import annotations
 from pathlib import Path
 
 import clingo
+import numpy as np
 import pytest
 
 from bdi.engine import Overrun, SolveWatchdog
 from bdi.errors import BdiError
-from bdi.faults import Faults, StallPropagator
+from bdi.faults import Faults
 from bdi.match import Match, MatchOptions, fault_counters, play
 from bdi.soak import SoakConfig, report, run
 from soccersim import BLUE, YELLOW
@@ -88,10 +89,7 @@ def test_an_overrun_keeps_the_running_plan() -> None:
     while agent.deliberator.running is None:
         m.step()
     running = agent.deliberator.running
-    propagator = StallPropagator()
-    agent.deliberator.control.register_propagator(propagator)
-    agent.stall, agent.stall_propagator = (1.0, __import__("numpy").random.default_rng(0)), \
-        propagator
+    agent.inject_stall(1.0, np.random.default_rng(0))
     agent.deliberator.reuse_unchanged = False
     for _ in range(5):
         report = m.step()

@@ -92,17 +92,23 @@ class RobotAgent:
         self.team, self.number = team, number
         self.agent = agent
         self.deliberator = Deliberator(agent, budget=budget, watchdog=watchdog)
-        self.stall = stall
-        self.stall_propagator: StallPropagator | None = None
+        #: the stall fault: its share of cycles, its random draws, the propagator that sleeps
+        self._stall: tuple[float, np.random.Generator, StallPropagator] | None = None
         if stall is not None:
-            self.stall_propagator = StallPropagator()
-            self.deliberator.control.register_propagator(self.stall_propagator)
+            self.inject_stall(*stall)
         self.view = view
         self.context = Context(view, number)
         self.deliberator.reuse_unchanged = reuse_unchanged
         self.plan: Plan | None = None
         self.pacer = pacer or CommandPacer(rate=10.0, keepalive=0.25)
         self.counters = AgentCounters()
+
+    def inject_stall(self, share: float, rng: np.random.Generator) -> None:
+        """From now on, the solves of ``share`` of the cycles (drawn with ``rng``) sleep past
+        the time budget: the stall fault."""
+        propagator = StallPropagator()
+        self.deliberator.control.register_propagator(propagator)
+        self._stall = (share, rng, propagator)
 
     @property
     def name(self) -> str:
@@ -115,10 +121,10 @@ class RobotAgent:
         counters.cycles += 1
         problem = ""
         cycle: Cycle | None = None
-        if self.stall is not None and self.stall_propagator is not None:
-            share, rng = self.stall
+        if self._stall is not None:
+            share, rng, propagator = self._stall
             if rng.random() < share:  # drawn every cycle, so the schedule follows the seed
-                self.stall_propagator.pending = 1.5 * (self.deliberator.budget or 0.01)
+                propagator.pending = 1.5 * (self.deliberator.budget or 0.01)
         start = time.perf_counter()
         was_running = self.deliberator.running
         try:
@@ -134,9 +140,10 @@ class RobotAgent:
             counters.inadmissible += 1
             problem = f"bad percept: {exc}"
         counters.latencies_ms.append((time.perf_counter() - start) * 1000.0)
-        if self.stall_propagator is not None:
-            counters.stalls = self.stall_propagator.stalled
-            self.stall_propagator.pending = 0.0  # a reused cycle did not solve: no stall
+        if self._stall is not None:
+            propagator = self._stall[2]
+            counters.stalls = propagator.stalled
+            propagator.pending = 0.0  # a reused cycle did not solve: no stall
         if cycle is not None and cycle.sent and cycle.running is not None:
             try:
                 self.plan = start_plan(cycle.running, self.context)

@@ -89,7 +89,7 @@ class TeamView:
         self.now = 0.0
         self._names: dict[tuple[Key, int], str] = {}
         #: what every agent of the team sees this frame, made once per frame
-        self._frame: tuple[float, Seen | None, dict[Key, Seen | None]] | None = None
+        self._frame: tuple[Seen | None, dict[Key, Seen | None]] | None = None
 
     # -- the world model
     def update(self, packet: VisionPacket | None, now: float) -> None:
@@ -144,10 +144,9 @@ class TeamView:
         cfg, geo = self.config, self.geometry
         atoms: list[clingo.Symbol] = []
         zone, lane = geo.zone, geo.lane
-        if self._frame is None or self._frame[0] != self.now:
-            self._frame = (self.now, self.seen_ball(),
-                           {key: self.seen_robot(key) for key in self.keys()})
-        _, ball, robots = self._frame
+        if self._frame is None:  # the first agent of the frame: update() cleared it
+            self._frame = (self.seen_ball(), {key: self.seen_robot(key) for key in self.keys()})
+        ball, robots = self._frame
         ball_name = "ball"
         # where everything is, or that it is stale or lost
         if ball is None:
