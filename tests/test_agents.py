@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from dataclasses import replace
 
 import pytest
 
@@ -25,9 +26,9 @@ STRIKER, KEEPER, DEFENDERS = (str(FIXTURES / f"paper-{r}")
 WORLD = WorldConfig().with_(vision=perfect_vision())
 
 
-def situation(yellow: str = STATUES, blue: str = "paper") -> Match:
+def situation(yellow: str = STATUES, blue: str = "paper", world: WorldConfig = WORLD) -> Match:
     """A match whose first kick-off has happened; tests then place the robots and the ball."""
-    return Match(MatchOptions(blue=blue, yellow=yellow, seed=3, world=WORLD,
+    return Match(MatchOptions(blue=blue, yellow=yellow, seed=3, world=world,
                               half_seconds=600.0, halves=1))
 
 
@@ -142,6 +143,22 @@ def test_a_plan_that_succeeds_stops_being_the_running_plan() -> None:
     assert striker.deliberator.running is None  # the next cycle sees no running plan
     report = m.step()
     assert report.steps[index].cycle is not None and report.steps[index].cycle.sent
+
+
+def test_after_a_restart_the_striker_goes_straight_for_the_ball() -> None:
+    """At a restart the robots are put back in place while the camera's last packet still
+    shows the field before: acting on it, the striker (on its way up the field, turning) went
+    on turning after the kick-off and lost the race for the ball."""
+    delayed = WORLD.with_(vision=replace(perfect_vision(), delay_frames=1))
+    m = situation(blue=STRIKER, world=delayed)
+    m.place(BLUE, 1, 0.8, 0.5, math.pi)  # it turns to go and wait at the centre of their area
+    m.place_ball(-1.3, 0.0, -0.6, 0.0)  # into our goal: we kick off, the striker behind the ball
+    assert within(m, 30, lambda r: any(e.kind == "kickoff" for e in r.events)) is not None
+    start = m.sim.world.robots[(BLUE, 1)].state().pose
+    for _ in range(15):  # half a second
+        m.step()
+    pose = m.sim.world.robots[(BLUE, 1)].state().pose
+    assert pose.x - start.x > 0.05 and abs(pose.y - start.y) < 0.01 and abs(pose.theta) < 0.05
 
 
 def test_the_executive_implements_exactly_the_plan_library() -> None:

@@ -94,6 +94,21 @@ def test_missing_objects_go_stale_then_lost() -> None:
     assert not any(a.endswith(",o1)") and a.startswith("pos") for a in got)
 
 
+def test_a_restart_forgets_the_field_as_it_was() -> None:
+    """The referee moves everything at a restart; a packet from an image taken before it (on
+    its way, the camera's delay) shows the old field and is ignored, a later one is taken."""
+    view = TeamView(BLUE, FIELD, players=2)
+    view.update(packet((-1.2, 0.3, -0.4, 0.0), ROBOTS, t=10.0), 10.0)
+    view.restart(10.02)
+    view.update(packet((-1.2, 0.3, -0.4, 0.0), ROBOTS, t=10.0), 10.033)  # taken before
+    assert view.seen_ball() is None and view.seen_robot((BLUE, 1)) is None
+    assert {"lost(ball)", "lost(me)", "lost(o1)"} <= percept(view, 1)
+    view.update(packet((0.0, 0.0, 0.0, 0.0), ROBOTS, t=10.033), 10.066)  # taken after
+    seen = view.seen_ball()
+    assert seen is not None and seen.point.x == 0.0 and "pos(middle,center,ball)" in \
+        percept(view, 1)
+
+
 def test_every_percept_is_admissible_for_the_team_agents() -> None:
     """Random world states (and lost objects): every percept the sensorial layer builds is
     accepted by every shipped team agent, whose constraints define the admissible ones."""

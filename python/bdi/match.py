@@ -264,9 +264,12 @@ class Match:
                 sim.commands.disabled.add((team, number))
         frame = sim.step_frame()
         self.events.extend(frame.events)
-        if any(e.kind in ("kickoff", "stuck") for e in frame.events):
+        restarts = [e.time for e in frame.events if e.kind in ("kickoff", "stuck")]
+        if restarts:
+            for view in self.views.values():
+                view.restart(restarts[-1])
             for agent in self.agents:
-                agent.restart()
+                agent.restart(frame.time)
         score = sim.referee.score
         for view in self.views.values():
             view.update(frame.packet, frame.time)

@@ -65,8 +65,10 @@ class CommandPacer:
         self.last, self.sent_at = action, now
         return True
 
-    def reset(self) -> None:
-        self.last, self.sent_at = None, -1e9
+    def reset(self, now: float) -> None:
+        """At a restart the command server has stopped the robot: a stop need not be sent,
+        and a new action may go at once."""
+        self.last, self.sent_at = STOP, now - self.interval
 
 
 @dataclass
@@ -167,8 +169,8 @@ class RobotAgent:
         commanded = self.pacer.offer(action, self.view.now)
         return Step(tuple(percept), cycle, status, action, problem, commanded, was_running)
 
-    def restart(self) -> None:
+    def restart(self, now: float) -> None:
         """At a kick-off: plans are forgotten, as the robots were put back in place."""
         self.plan = None
         self.deliberator.running = None
-        self.pacer.reset()
+        self.pacer.reset(now)

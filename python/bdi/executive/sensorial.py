@@ -90,13 +90,15 @@ class TeamView:
         self._names: dict[tuple[Key, int], str] = {}
         #: what every agent of the team sees this frame, made once per frame
         self._frame: tuple[Seen | None, dict[Key, Seen | None]] | None = None
+        #: images taken before this time show the field before a restart moved everything
+        self._restarted_at = -math.inf
 
     # -- the world model
     def update(self, packet: VisionPacket | None, now: float) -> None:
         """Take a packet (None for a lost frame) at time ``now``."""
         self.now = now
         self._frame = None
-        if packet is None:
+        if packet is None or packet.timestamp < self._restarted_at:
             return
         d = self.d
         if packet.ball is not None:
@@ -106,6 +108,14 @@ class TeamView:
             theta = r.theta if d > 0 else wrap(r.theta + math.pi)
             self.robots[(r.team, r.number)] = Estimate(d * r.x, d * r.y, theta, d * r.vx,
                                                        d * r.vy, packet.timestamp)
+
+    def restart(self, at: float) -> None:
+        """The referee put the ball and the robots back in place at time ``at``: what the
+        camera saw before is forgotten, and packets from images taken before ``at`` (still on
+        their way, the camera's delay) are ignored, as they show the field before the move."""
+        self.ball = None
+        self.robots.clear()
+        self._restarted_at = at
 
     def _seen(self, e: Estimate | None, rolling: bool) -> Seen | None:
         if e is None:
