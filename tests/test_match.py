@@ -15,8 +15,12 @@ def test_match_with_a_run_folder(bdi, tmp_path: Path) -> None:
     text = run.out
     assert re.search(r"^Final score: paper \(blue\) \d+ - \d+ baseline \(yellow\)$", text, re.M)
     assert re.search(r"Restarts: \d+ kick-offs", text)
-    for agent in ("blue/0", "blue/3", "yellow/0", "yellow/3"):  # cycles and latency per agent
-        assert re.search(rf"^{agent}\s+\S+\s+120\s+\d+\s+\d+\.\d+\s+\d+\.\d+$", text, re.M), text
+    # cycles, solved cycles, latency of every cycle and of the solved ones, per agent
+    for agent in ("blue/0", "blue/3", "yellow/0", "yellow/3"):
+        row = re.search(rf"^{agent}\s+\S+\s+120\s+(\d+)" + 4 * r"\s+(\d+\.\d+)" + "$", text, re.M)
+        assert row, text
+        solved, median, p99, solved_median, solved_p99 = map(float, row.groups())
+        assert 0 < solved <= 120 and median <= p99 and solved_median <= solved_p99
     assert "blue (paper): desires justified" in text
     assert "blue: desires whose intention was selected" in text
     assert "blue: plans selected" in text and "guard" in text

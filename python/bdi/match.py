@@ -99,8 +99,10 @@ class AgentSummary:
     cycles: int
     solved: int
     reused: int
-    median_ms: float
+    median_ms: float  # every cycle, reused ones included
     p99_ms: float
+    solve_median_ms: float  # the cycles that solved
+    solve_p99_ms: float
     justified: Counter[str]
     selected: Counter[str]
     counters: dict[str, int]
@@ -333,12 +335,11 @@ class Match:
         summaries = []
         paths_in_order = [p for t in (BLUE, YELLOW) for p in self.roles[t]]
         for agent, path in zip(self.agents, paths_in_order, strict=True):
-            lat = sorted(agent.counters.latencies_ms)
             counters = {k: v for k, v in agent.counters.__dict__.items() if isinstance(v, int)}
             summaries.append(AgentSummary(
                 agent.name, path.stem, agent.counters.cycles, agent.deliberator.solved,
-                agent.deliberator.reused, statistics.median(lat) if lat else 0.0,
-                lat[min(len(lat) - 1, int(0.99 * len(lat)))] if lat else 0.0,
+                agent.deliberator.reused, *_median_p99(agent.counters.latencies_ms),
+                *_median_p99(agent.counters.solve_latencies_ms),
                 self.justified[agent.name], self.selected[agent.name], counters,
                 self.intended[agent.name]))
         totals = sim.commands.totals()
@@ -349,6 +350,14 @@ class Match:
              "missed": sim.vision.missed},
             {BLUE: self.options.blue, YELLOW: self.options.yellow},
             self.options.faults.describe())
+
+
+def _median_p99(values: list[float]) -> tuple[float, float]:
+    """The median and 99th percentile of latencies (zeros when there are none)."""
+    if not values:
+        return 0.0, 0.0
+    ordered = sorted(values)
+    return statistics.median(ordered), ordered[min(len(ordered) - 1, int(0.99 * len(ordered)))]
 
 
 def play(options: MatchOptions, trace: Path | None = None,
@@ -380,15 +389,17 @@ def summary_text(result: MatchResult) -> str:
     lines.append(f"Played {result.simulated_seconds:.0f} simulated seconds ({result.frames} "
                  f"frames) in {result.wall_seconds:.1f} s: {result.speed:.1f} x real time")
     lines.append("")
+    lines.append(f"{'':<10} {'':<17} {'':>7} {'':>7} {'every cycle':>19} "
+                 f"{'solved cycles':>19}")
     lines.append(f"{'agent':<10} {'role':<17} {'cycles':>7} {'solved':>7} {'median ms':>10} "
-                 f"{'p99 ms':>8}")
+                 f"{'p99 ms':>8} {'median ms':>10} {'p99 ms':>8}")
     for a in result.agents:
         lines.append(f"{a.name:<10} {a.role:<17} {a.cycles:>7} {a.solved:>7} "
-                     f"{a.median_ms:>10.3f} {a.p99_ms:>8.3f}")
-    all_lat = [a.median_ms for a in result.agents]
-    if all_lat:
-        lines.append("(the deliberation latency per cycle includes reused cycles, which skip "
-                     "the solve; 'solved' counts the others)")
+                     f"{a.median_ms:>10.3f} {a.p99_ms:>8.3f} "
+                     f"{a.solve_median_ms:>10.3f} {a.solve_p99_ms:>8.3f}")
+    if result.agents:
+        lines.append("(deliberation latency per cycle; a cycle whose percept and running plan "
+                     "are the last one's reuses its stable model instead of solving)")
     lines.append("")
     for team in (BLUE, YELLOW):
         agents = [a for a in result.agents if a.name.startswith(team)]

@@ -117,6 +117,7 @@ def run_long_match(config: SoakConfig) -> dict[str, Any]:
                 latencies = [x for a in match.agents for x in a.counters.latencies_ms]
                 for a in match.agents:  # the window's figures are kept, not the whole list
                     a.counters.latencies_ms.clear()
+                    a.counters.solve_latencies_ms.clear()
                 windows.append({"until_s": round(report.time), "rss_mib": round(rss_mib(), 1),
                                 "median_ms": round(statistics.median(latencies), 4)
                                 if latencies else None})

@@ -43,6 +43,7 @@ class AgentCounters:
     succeeded: int = 0
     failed: int = 0
     latencies_ms: list[float] = field(default_factory=list)  # deliberation, per cycle
+    solve_latencies_ms: list[float] = field(default_factory=list)  # the cycles that solved
 
 
 class CommandPacer:
@@ -127,6 +128,7 @@ class RobotAgent:
             share, rng, propagator = self._stall
             if rng.random() < share:  # drawn every cycle, so the schedule follows the seed
                 propagator.pending = 1.5 * (self.deliberator.budget or 0.01)
+        solved_before = self.deliberator.solved
         start = time.perf_counter()
         was_running = self.deliberator.running
         try:
@@ -141,7 +143,10 @@ class RobotAgent:
         except (UnknownAtoms, NoStableModel) as exc:
             counters.inadmissible += 1
             problem = f"bad percept: {exc}"
-        counters.latencies_ms.append((time.perf_counter() - start) * 1000.0)
+        elapsed_ms = (time.perf_counter() - start) * 1000.0
+        counters.latencies_ms.append(elapsed_ms)
+        if self.deliberator.solved > solved_before:
+            counters.solve_latencies_ms.append(elapsed_ms)
         if self._stall is not None:
             propagator = self._stall[2]
             counters.stalls = propagator.stalled
