@@ -11,7 +11,6 @@ import gzip
 import io
 import json
 import re
-import statistics
 import time
 from collections import Counter
 from collections.abc import Callable
@@ -33,6 +32,7 @@ from .errors import BdiError
 from .executive.agent import CommandPacer, RobotAgent, Step
 from .executive.sensorial import SensorialConfig, TeamView
 from .faults import Faults
+from .latency import summarize
 from .report import deliberation_json
 
 if TYPE_CHECKING:
@@ -336,11 +336,12 @@ class Match:
         paths_in_order = [p for t in (BLUE, YELLOW) for p in self.roles[t]]
         for agent, path in zip(self.agents, paths_in_order, strict=True):
             counters = {k: v for k, v in agent.counters.__dict__.items() if isinstance(v, int)}
+            every = summarize(agent.counters.latencies_ms)
+            solved = summarize(agent.counters.solve_latencies_ms)
             summaries.append(AgentSummary(
                 agent.name, path.stem, agent.counters.cycles, agent.deliberator.solved,
-                agent.deliberator.reused, *_median_p99(agent.counters.latencies_ms),
-                *_median_p99(agent.counters.solve_latencies_ms),
-                self.justified[agent.name], self.selected[agent.name], counters,
+                agent.deliberator.reused, every.median_ms, every.p99_ms, solved.median_ms,
+                solved.p99_ms, self.justified[agent.name], self.selected[agent.name], counters,
                 self.intended[agent.name]))
         totals = sim.commands.totals()
         return MatchResult(
@@ -350,14 +351,6 @@ class Match:
              "missed": sim.vision.missed},
             {BLUE: self.options.blue, YELLOW: self.options.yellow},
             self.options.faults.describe())
-
-
-def _median_p99(values: list[float]) -> tuple[float, float]:
-    """The median and 99th percentile of latencies (zeros when there are none)."""
-    if not values:
-        return 0.0, 0.0
-    ordered = sorted(values)
-    return statistics.median(ordered), ordered[min(len(ordered) - 1, int(0.99 * len(ordered)))]
 
 
 def play(options: MatchOptions, trace: Path | None = None,

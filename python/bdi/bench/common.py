@@ -1,14 +1,13 @@
-"""Shared pieces of the benchmarks: synthetic agents of a given size, and latency statistics."""
+"""Shared pieces of the benchmarks: synthetic agents of a given size, and timing a step."""
 
 from __future__ import annotations
 
-import statistics
 import time
-from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from collections.abc import Callable
 from pathlib import Path
 
 from ..generate import GeneratorConfig, generate_agent
+from ..latency import Latency, summarize
 
 
 def synthetic_config(rules: int) -> GeneratorConfig:
@@ -35,16 +34,6 @@ def synthetic_agent(rules: int, folder: Path, seed: int = 1) -> str:
     return str(path)
 
 
-@dataclass(frozen=True)
-class Latency:
-    median_ms: float
-    p99_ms: float
-    samples: int
-
-    def __str__(self) -> str:
-        return f"{self.median_ms:.3f} ms (p99 {self.p99_ms:.3f})"
-
-
 def latency(step: Callable[[int], object], count: int, warmup: int) -> Latency:
     """Run step(i) warmup + count times; statistics over the last count runs, in milliseconds."""
     for i in range(warmup):
@@ -57,8 +46,3 @@ def latency(step: Callable[[int], object], count: int, warmup: int) -> Latency:
         times.append((clock() - start) * 1000.0)
     return summarize(times)
 
-
-def summarize(times_ms: Sequence[float]) -> Latency:
-    ordered = sorted(times_ms)
-    p99 = ordered[min(len(ordered) - 1, int(0.99 * len(ordered)))]
-    return Latency(statistics.median(ordered), p99, len(ordered))

@@ -39,9 +39,10 @@ import clingo
 from .. import paths
 from ..compiler import CompiledAgent, Selection, compile_agent
 from ..engine import Deliberator, deliberate_fresh
+from ..latency import Latency, summarize
 from ..reference import PrologError, PrologProcess
 from ..space import PerceptSpace
-from .common import Latency, latency, summarize, synthetic_agent
+from .common import latency, synthetic_agent
 
 Symbol = clingo.Symbol
 Cycles = list[tuple[tuple[Symbol, ...], Symbol | None]]
