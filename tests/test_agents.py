@@ -12,9 +12,9 @@ from dataclasses import replace
 import pytest
 
 from bdi import paths
-from bdi.check import read_plan_library
 from bdi.executive.plans import PLAN_TYPES
 from bdi.match import FrameReport, Match, MatchOptions
+from bdi.tools.check import read_plan_library
 from soccersim import BLUE, YELLOW
 from soccersim.config import WorldConfig, perfect_vision
 
@@ -140,7 +140,7 @@ def test_a_plan_that_succeeds_stops_being_the_running_plan() -> None:
     index = m.agents.index(striker)
     done = within(m, 400, lambda r: r.steps[index].status == "succeeded")
     assert done is not None
-    assert striker.deliberator.running is None  # the next cycle sees no running plan
+    assert striker.planner.running is None  # the next cycle sees no running plan
     report = m.step()
     assert report.steps[index].cycle is not None and report.steps[index].cycle.sent
 
@@ -162,4 +162,4 @@ def test_after_a_restart_the_striker_goes_straight_for_the_ball() -> None:
 
 
 def test_the_executive_implements_exactly_the_plan_library() -> None:
-    assert set(PLAN_TYPES) == read_plan_library(paths.ASP_DIR / "plans.lp")
+    assert set(PLAN_TYPES) == read_plan_library(paths.PLAN_LIBRARY)

@@ -10,10 +10,11 @@ import clingo
 import pytest
 
 from bdi import paths
-from bdi.check import Finding, check_agent
 from bdi.compiler import compile_agent
 from bdi.engine import Deliberator
-from bdi.language import read_agent, term_signatures
+from bdi.language import read_agent
+from bdi.language.syntax import term_signatures
+from bdi.tools.check import Finding, check_agent
 from conftest import PAPER
 
 # Appended to a fixture so that nothing else is found: sensed atoms u and v, and a desire whose

@@ -12,8 +12,8 @@ import pytest
 
 from bdi.compiler import Selection, compile_agent
 from bdi.engine import Deliberator, deliberate_fresh
-from bdi.generate import generate_agent
-from bdi.space import PerceptSpace
+from bdi.tools.generate import generate_agent
+from bdi.tools.space import PerceptSpace
 from conftest import PAPER
 
 
@@ -56,16 +56,17 @@ def test_multishot_agrees_with_fresh_grounding_on_long_sequences(tmp_path: Path,
         agent = compile_agent([path], selection)
         deliberator = Deliberator(agent)
         space = PerceptSpace(agent.program, seed)
-        plans = [None, *sorted(deliberator.plans)]
+        plans = [None, *deliberator.plans]
         rng = random.Random(seed)
+        running = None
         for step in range(60):
             if rng.random() < 0.1:  # the executive layer reports the plan ended, or changed
-                deliberator.running = rng.choice(plans)
+                running = rng.choice(plans)
             percept = space.sample()
             assert percept is not None
-            running = deliberator.running
-            multishot = deliberator.cycle(percept).deliberation
+            cycle = deliberator.cycle(percept, running)
             fresh = deliberate_fresh(agent, percept, running)
+            multishot, running = cycle.deliberation, cycle.running
             assert multishot == fresh, f"{path} step {step}: {percept} running {running}"
 
 
@@ -73,14 +74,16 @@ def test_multishot_never_grounds_again(tmp_path: Path) -> None:
     """Cycles only assign externals and solve: no grounding, no new atoms."""
     (path,) = _agents(tmp_path, range(7, 8))
     deliberator = Deliberator(compile_agent([path]))
-    atoms_before = len(deliberator.control.symbolic_atoms)
+    control = deliberator._control  # the engine's own Control: what a cycle may touch
+    atoms_before = len(control.symbolic_atoms)
 
     def no_grounding(*args: object, **kwargs: object) -> None:
         raise AssertionError("a cycle grounded the program again")
 
-    deliberator.control.ground = no_grounding  # type: ignore[method-assign]
-    deliberator.control.add = no_grounding  # type: ignore[method-assign]
+    control.ground = no_grounding  # type: ignore[method-assign]
+    control.add = no_grounding  # type: ignore[method-assign]
     space = PerceptSpace(deliberator.agent.program, 7)
+    running = None
     for _ in range(200):
-        deliberator.cycle(space.sample() or [])
-    assert len(deliberator.control.symbolic_atoms) <= atoms_before
+        running = deliberator.cycle(space.sample() or [], running).running
+    assert len(control.symbolic_atoms) <= atoms_before

@@ -11,8 +11,8 @@ import pytest
 
 from bdi.engine import Overrun, SolveWatchdog
 from bdi.errors import BdiError
-from bdi.faults import Faults
 from bdi.match import Match, MatchOptions, fault_counters, play
+from bdi.match.faults import Faults, StallFault
 from bdi.soak import SoakConfig, report, run
 from soccersim import BLUE, YELLOW
 
@@ -83,23 +83,24 @@ def test_an_unresponsive_robot_ignores_its_commands() -> None:
 def test_an_overrun_keeps_the_running_plan() -> None:
     """Every solve of blue/1 stalls past its budget: it never gets a new plan, and keeps
     stepping the one it had."""
-    m = Match(MatchOptions(seed=4, halves=1, half_seconds=30.0, budget_ms=20.0))
+    m = Match(MatchOptions(seed=4, halves=1, half_seconds=30.0, budget_ms=20.0,
+                           reuse_unchanged=False))
     agent = m.agent(BLUE, 1)
     index = m.agents.index(agent)
-    while agent.deliberator.running is None:
+    while agent.planner.running is None:
         m.step()
-    running = agent.deliberator.running
-    agent.inject_stall(1.0, np.random.default_rng(0))
-    agent.deliberator.reuse_unchanged = False
+    running = agent.planner.running
+    stall = StallFault(1.0, np.random.default_rng(0))
+    stall.install(agent)
     for _ in range(5):
         report = m.step()
         step = report.steps[index]
-        if agent.plan is None:
+        if agent.planner.running is None:
             break  # the plan ended by itself (succeeded or failed): nothing to keep
         assert step.cycle is None and step.problem.startswith("overrun")
-        assert agent.deliberator.running == running
+        assert agent.planner.running == running
     # (a loaded machine may overrun a budget on its own too: at least every stall overran)
-    assert agent.counters.stalls >= 1 and agent.counters.overruns >= agent.counters.stalls
+    assert stall.stalled >= 1 and agent.counters.overruns >= stall.stalled
     m.close()
 
 
@@ -107,7 +108,7 @@ def test_the_watchdog_interrupts_a_runaway_solve() -> None:
     """A solve that would take minutes (13 pigeons, 12 holes) is stopped near its deadline."""
     import time
 
-    from bdi.engine import _solve
+    from bdi.engine.solve import solve
 
     control = clingo.Control()
     control.add("base", [], "p(1..13). h(1..12). 1 { in(P, H) : h(H) } 1 :- p(P). "
@@ -116,7 +117,7 @@ def test_the_watchdog_interrupts_a_runaway_solve() -> None:
     watchdog = SolveWatchdog()
     start = time.perf_counter()
     with pytest.raises(Overrun):
-        _solve(control, budget=0.05, watchdog=watchdog)
+        solve(control, budget=0.05, watchdog=watchdog)
     assert time.perf_counter() - start < 1.0 and watchdog.interrupts == 1
     watchdog.close()
 

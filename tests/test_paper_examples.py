@@ -9,7 +9,7 @@ import clingo
 from bdi import paths
 from bdi.compiler import Selection, compile_agent
 from bdi.engine import Deliberator
-from bdi.percepts import read_percept
+from bdi.tools.percepts import read_percept
 from conftest import EXAMPLE1, PAPER, atoms, line_of
 
 F = clingo.parse_term

@@ -98,7 +98,7 @@ def test_explain_says_why_the_plan_won(bdi, played: tuple[Path, Path]) -> None:
 
 def test_explain_reports_a_failed_guard_literal_and_the_running_plan(bdi, write) -> None:
     from bdi.compiler import compile_agent
-    from bdi.explain import explain_text
+    from bdi.tools.explain import explain_text
 
     agent = compile_agent([write(
         "#external u.\n#external v.\ndesire(d, 5) :- u.\ndesire(e, 9) :- v.\n"

@@ -11,11 +11,12 @@ from pathlib import Path
 import clingo
 import pytest
 
-from bdi.compare import Comparator, compare_generated
 from bdi.compiler import compile_agent
 from bdi.engine import Deliberator
-from bdi.percepts import read_percept
-from bdi.reference import REFERENCE_PL, PrologProcess
+from bdi.paths import REFERENCE_PL
+from bdi.tools.percepts import read_percept
+from bdi.tools.reference.compare import Comparator, compare_generated
+from bdi.tools.reference.process import PrologProcess
 from conftest import EXAMPLE1, PAPER, atoms
 
 

@@ -206,8 +206,10 @@ CYCLES = [
 def test_deliberative_cycle(agent, name, percepts, expected) -> None:
     deliberator = Deliberator(agent(CYCLE_AGENT))
     got = []
+    running = None
     for number, percept in enumerate(percepts, 1):
-        cycle = deliberator.cycle(atoms(percept))
+        cycle = deliberator.cycle(atoms(percept), running)
+        running = cycle.running
         assert cycle.number == number
         got.append((None if cycle.running is None else str(cycle.running), cycle.sent))
     assert got == expected
@@ -221,5 +223,8 @@ desire(e, 9) :- u.
 intention(d, approach) :- u.
 intention(e, kick) :- running(approach).
 """))
-    plans = [str(deliberator.cycle(atoms("u.")).running) for _ in range(4)]
+    plans, running = [], None
+    for _ in range(4):
+        running = deliberator.cycle(atoms("u."), running).running
+        plans.append(str(running))
     assert plans == ["approach", "kick", "approach", "kick"]

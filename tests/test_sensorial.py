@@ -1,4 +1,4 @@
-"""The sensorial sub-layer: vision packets in, percepts out (asp/sensorial.lp's atoms)."""
+"""The sensorial sub-layer: vision packets in, percepts out (asp/executive/sensorial.lp's atoms)."""
 
 from __future__ import annotations
 

@@ -14,8 +14,8 @@ import pytest
 from bdi import paths
 from bdi.compiler import Selection, compile_agent
 from bdi.engine import Deliberator
-from bdi.generate import generate_agent
-from bdi.space import PerceptSpace
+from bdi.tools.generate import generate_agent
+from bdi.tools.space import PerceptSpace
 from conftest import EXAMPLE1, PAPER
 
 
@@ -83,4 +83,4 @@ def test_compiled_program_is_self_contained(tmp_path: Path) -> None:
     text = compile_agent([PAPER]).to_text()
     assert "#include" not in text.replace("% ---- ", "")
     for name in ("justified.lp", "applicable.lp", "select-aggregate.lp"):
-        assert (paths.ENGINE_DIR / name).read_text().splitlines()[2] in text
+        assert (paths.ENGINE_ENTRY.parent / name).read_text().splitlines()[2] in text

@@ -1,15 +1,16 @@
 % =============================================================================
 % Step 5, selection by aggregates: the one stable model names the selected plan,
-% without search. The default policy (chosen by measurement, specs/semantics.md).
+% without search. The default policy (chosen by measurement, specs/semantics.md);
+% its rules ground only under _policy(aggregate).
 % =============================================================================
 
 % - _first_reaction/1 ---------------------------------------------------------
 % The first applicable reactive rule in rule order.
-_first_reaction(R) :- _reacting, R = #min { R' : _reaction_rule(R', _) }.
+_first_reaction(R) :- _policy(aggregate), _reacting, R = #min { R' : _reaction_rule(R', _) }.
 
 % - _top_importance/1 ---------------------------------------------------------
 % The highest importance among applicable intentions.
-_top_importance(I) :- _deliberating, I = #max { J : _applicable(_, _, J) }.
+_top_importance(I) :- _policy(aggregate), _deliberating, I = #max { J : _applicable(_, _, J) }.
 
 % - _top_rule/2 ---------------------------------------------------------------
 % The earliest intention rule that applies at the highest importance I.

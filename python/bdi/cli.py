@@ -12,19 +12,19 @@ from pathlib import Path
 
 import clingo
 
-from .check import PLAN_LIBRARY, check_agent
-from .check import json_report as check_json
-from .check import text_report as check_text
-from .compare import Comparator, compare_generated, json_report, text_report
+from . import paths
 from .compiler import DEFAULT_SELECTION, Selection, compile_agent
 from .engine import Deliberator, PerceptError
 from .errors import BdiError, Severity
-from .explain import explain_trace
-from .faults import Faults
-from .match import MatchOptions, play, summary_text
-from .percepts import explain_percept_error, read_percepts
-from .reference import REFERENCE_PL, PrologError, PrologProcess
-from .report import cycle_json
+from .match import Faults, MatchOptions, play, summary_text
+from .match.trace import cycle_json
+from .tools.check import check_agent
+from .tools.check import json_report as check_json
+from .tools.check import text_report as check_text
+from .tools.explain import explain_trace
+from .tools.percepts import explain_percept_error, read_percepts
+from .tools.reference.compare import Comparator, compare_generated, json_report, text_report
+from .tools.reference.process import PrologError, PrologProcess
 
 EXIT_OK, EXIT_FINDINGS, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
 
@@ -59,14 +59,15 @@ def cmd_decide(args: argparse.Namespace) -> int:
     percepts = read_percepts(args.percept)
     deliberator = Deliberator(agent)
     _print_warnings(deliberator.warnings)
-    if args.running is not None:
-        deliberator.running = parse_term(args.running, "--running")
+    # step 6 without an executive layer: each cycle's running plan is the next one's
+    running = None if args.running is None else parse_term(args.running, "--running")
     lines = []
     for percept in percepts:
         try:
-            cycle = deliberator.cycle(percept.symbols)
+            cycle = deliberator.cycle(percept.symbols, running)
         except PerceptError as exc:
             raise explain_percept_error(exc, agent.program, percept) from None
+        running = cycle.running
         lines.append(json.dumps(cycle_json(agent.program, cycle)))
     print("\n".join(lines))
     return EXIT_OK
@@ -154,7 +155,7 @@ def cmd_match(args: argparse.Namespace) -> int:
     if trace:
         print(f"Trace: {trace}  (one JSON line per cycle and agent; bdi explain reads it)")
     if record:
-        from .recording import display_available
+        from .match.recording import display_available
 
         if args.viewer and display_available():
             print(f"Recording: {record} (streamed to the viewer too)")
@@ -194,8 +195,9 @@ def build_parser() -> argparse.ArgumentParser:
                                      "percept; witnesses for what fails")
     p.add_argument("agent", nargs="+", metavar="AGENT.lp", help="the agent's files, in rule order")
     p.add_argument("--format", choices=["text", "json"], default="text")
-    p.add_argument("--plans", default=str(PLAN_LIBRARY), metavar="PLANS.lp",
-                   help="the plan library, plan(Name, Arity) facts (default: asp/plans.lp)")
+    p.add_argument("--plans", default=str(paths.PLAN_LIBRARY), metavar="PLANS.lp",
+                   help="the plan library, plan(Name, Arity) facts "
+                        "(default: asp/executive/plans.lp)")
     p.add_argument("--allow-scripts", action="store_true",
                    help="let #script blocks in the agent's files run (refused by default)")
     p.set_defaults(run=cmd_check)
@@ -223,7 +225,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="solve every cycle, even when percept and running plan are unchanged")
     p.add_argument("--faults", metavar="SPEC",
                    help="inject faults, e.g. drop=0.3,miss=0.1,noise=4,delay=2,loss=0.1,"
-                        "unresponsive=blue/2@30,stall=yellow/1:0.05 (see bdi.faults)")
+                        "unresponsive=blue/2@30,stall=yellow/1:0.05 (see bdi.match.faults)")
     p.add_argument("--budget-ms", type=float, metavar="MS",
                    help="time budget of one deliberation; past it the running plan is kept "
                         "(default: one vision frame; 0: unbounded)")
@@ -253,7 +255,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="do not compare the actual beliefs (Def. 2), only desires on")
     p.add_argument("--selection", choices=[s.value for s in Selection],
                    default=DEFAULT_SELECTION.value, help="selection encoding of the engine")
-    p.add_argument("--reference", default=str(REFERENCE_PL), metavar="FILE.pl",
+    p.add_argument("--reference", default=str(paths.REFERENCE_PL), metavar="FILE.pl",
                    help="the Prolog reference semantics (default: specs/reference.pl)")
     p.add_argument("--allow-scripts", action="store_true", help=argparse.SUPPRESS)
     p.set_defaults(run=cmd_compare)

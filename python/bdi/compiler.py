@@ -10,13 +10,14 @@ clingo's messages (unsafe variables, undefined atoms) point at the user's file, 
 
 ``_desire(K)`` is added when K has variables: they are then bound by the justified desires, as
 in ``intention(mark(X), goto(X)) :- ...``. Facts, inference rules and ``#external``
-declarations pass through unchanged. The encoding files under ``asp/engine`` do the rest.
+declarations pass through unchanged. The encoding (``asp/engine/bdi.lp`` and the files it
+includes) does the rest; this module is the only place that loads it, for the engine, the
+checker and ``bdi explain`` alike.
 """
 
 from __future__ import annotations
 
-import re
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from enum import StrEnum
 from pathlib import Path
@@ -25,7 +26,9 @@ import clingo
 from clingo import ast
 
 from . import paths
-from .language import AgentProgram, global_variables, location_of, read_agent, variables_in
+from .language import AgentProgram, read_agent
+from .language.sources import includes_of
+from .language.syntax import global_variables, location_of, variables_in
 
 
 class Selection(StrEnum):
@@ -82,19 +85,39 @@ def rewrite(program: AgentProgram) -> list[ast.AST]:
     return out
 
 
-_INCLUDE_LINE = re.compile(r'^#include "([^"]+)"\.(.*)$')
+def selection_override(selection: Selection) -> str:
+    """The statement that sets step 5's policy (the constant ``_selection`` of bdi.lp), or
+    nothing for the default."""
+    if selection == DEFAULT_SELECTION:
+        return ""
+    return f"#const _selection = {selection.value}. [override]"
+
+
+def load_encoding(control: clingo.Control, selection: Selection = DEFAULT_SELECTION,
+                  extra_files: Iterable[Path] = ()) -> None:
+    """Add the encoding, with the given selection policy, to a Control (not yet grounded);
+    ``extra_files`` are loaded after it (the checker's properties)."""
+    control.load(str(paths.ENGINE_ENTRY))
+    override = selection_override(selection)
+    if override:
+        control.add("base", [], override)
+    for path in extra_files:
+        control.load(str(path))
 
 
 def _inline(path: Path) -> list[str]:
     """An encoding file's text with its own #include lines replaced by the included files."""
+    text = path.read_text(encoding="utf-8")
+    includes = {inc.location.line: inc for inc in includes_of(str(path), text)}
     lines: list[str] = []
-    for line in path.read_text().splitlines():
-        match = _INCLUDE_LINE.match(line.strip())
-        if match:
-            lines.append(f"% ---- {match.group(1)} {match.group(2).strip()}".rstrip())
-            lines.extend(_inline(path.parent / match.group(1)))
-        else:
+    for number, line in enumerate(text.splitlines(), 1):
+        inc = includes.get(number)
+        if inc is None:
             lines.append(line)
+            continue
+        after = line.split('".', 1)[1].strip() if '".' in line else ""
+        lines.append(f"% ---- {inc.target} {after}".rstrip())
+        lines.extend(_inline(path.parent / inc.target))
     return lines
 
 
@@ -106,18 +129,16 @@ class CompiledAgent:
     statements: list[ast.AST]
     selection: Selection = DEFAULT_SELECTION
 
-    @property
-    def encoding_files(self) -> list[Path]:
-        return [paths.ENGINE_ENTRY, paths.selection_file(self.selection.value),
-                paths.ENGINE_OUTPUT]
-
-    def load(self, control: clingo.Control) -> None:
-        """Add the rewritten agent and the encoding to a Control (not yet grounded)."""
+    def load(self, control: clingo.Control, extra: Iterable[ast.AST] = (),
+             extra_files: Iterable[Path] = ()) -> None:
+        """Add the rewritten agent, ``extra`` statements and the encoding to a Control (not
+        yet grounded)."""
         with ast.ProgramBuilder(control) as builder:
             for stmt in self.statements:
                 builder.add(stmt)
-        for path in self.encoding_files:
-            control.load(str(path))
+            for stmt in extra:
+                builder.add(stmt)
+        load_encoding(control, self.selection, extra_files)
 
     def rule_table(self) -> list[str]:
         lines = []
@@ -143,13 +164,15 @@ class CompiledAgent:
             "% ==== the agent, rewritten (python/bdi/compiler.py) ====",
             "#program base.",
         ]
+        override = selection_override(self.selection)
+        if override:
+            parts.append(override)
         for stmt in self.statements:
             parts.append(f"% {location_of(stmt)}")
             parts.append(str(stmt))
-        for path in self.encoding_files:
-            parts.append("")
-            parts.append(f"% ==== {path.relative_to(paths.ROOT)} ====")
-            parts.extend(_inline(path))
+        parts.append("")
+        parts.append(f"% ==== {paths.ENGINE_ENTRY.relative_to(paths.ROOT)} ====")
+        parts.extend(_inline(paths.ENGINE_ENTRY))
         return "\n".join(parts) + "\n"
 
 

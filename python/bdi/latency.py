@@ -3,9 +3,10 @@
 
 from __future__ import annotations
 
-import statistics
 from collections.abc import Sequence
 from dataclasses import dataclass
+
+import numpy as np
 
 
 @dataclass(frozen=True)
@@ -19,9 +20,10 @@ class Latency:
 
 
 def summarize(times_ms: Sequence[float]) -> Latency:
-    """The median and 99th percentile of ``times_ms`` (zeros when there are none)."""
+    """The median and the 99th percentile of ``times_ms`` (a time some cycle took: numpy's
+    ``higher`` method), zeros when there are none."""
     if not times_ms:
         return Latency(0.0, 0.0, 0)
-    ordered = sorted(times_ms)
-    p99 = ordered[min(len(ordered) - 1, int(0.99 * len(ordered)))]
-    return Latency(statistics.median(ordered), p99, len(ordered))
+    times = np.asarray(times_ms, dtype=float)
+    return Latency(float(np.median(times)), float(np.percentile(times, 99, method="higher")),
+                   len(times))

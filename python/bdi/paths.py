@@ -6,15 +6,14 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 ASP_DIR = ROOT / "asp"
-ENGINE_DIR = ASP_DIR / "engine"
-ENGINE_ENTRY = ENGINE_DIR / "bdi.lp"
-ENGINE_OUTPUT = ENGINE_DIR / "show.lp"
+ENGINE_ENTRY = ASP_DIR / "engine" / "bdi.lp"
+CHECK_PROPERTIES = ASP_DIR / "check" / "properties.lp"
+EXECUTIVE_DIR = ASP_DIR / "executive"
+SENSORIAL = EXECUTIVE_DIR / "sensorial.lp"
+PLAN_LIBRARY = EXECUTIVE_DIR / "plans.lp"
 EXAMPLES_DIR = ASP_DIR / "examples"
 TEAMS_DIR = ASP_DIR / "teams"
-
-
-def selection_file(selection: str) -> Path:
-    return ENGINE_DIR / f"select-{selection}.lp"
+REFERENCE_PL = ROOT / "specs" / "reference.pl"
 
 
 def shipped_agents() -> list[Path]:

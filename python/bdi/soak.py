@@ -3,7 +3,7 @@
     .venv/bin/python -m bdi.soak [--matches 200] [--half-seconds 10] [--long-seconds 3600]
                                  [--out bench/soak.json]
 
-* **fault matches**: seeded matches, each with its own random mix of every fault (bdi.faults),
+* **fault matches**: seeded matches, each with its own random mix of every fault (bdi.match.faults),
   two processes at a time; a match that raises or takes longer than ``--timeout`` wall seconds
   is a failure. Every match must end with a score; the fault counters are summed.
 * **determinism**: the same seed played twice gives the same trace, byte for byte, with and
@@ -32,8 +32,7 @@ from pathlib import Path
 from typing import Any
 
 from .bench.suite import rss_mib
-from .faults import Faults
-from .match import Match, MatchOptions, fault_counters, play
+from .match import Faults, Match, MatchOptions, fault_counters, play
 
 #: windows of the long match that are warm-up (memory and latency are compared after them)
 WARMUP_WINDOWS = 2
@@ -129,7 +128,7 @@ def run_long_match(config: SoakConfig) -> dict[str, Any]:
     # entries, Python's allocator arenas); growth is measured from the end of the warm-up.
     first, last = windows[min(WARMUP_WINDOWS, len(windows) - 1) - 1], windows[-1]
     return {"simulated_s": config.long_seconds, "wall_s": round(wall, 1),
-            "score": dict(match.sim.referee.score), "windows": windows,
+            "score": match.sim.score, "windows": windows,
             "warmup_until_s": first["until_s"],
             "memory_growth": round(last["rss_mib"] / first["rss_mib"] - 1, 4),
             "memory_growth_from_start": round(last["rss_mib"] / windows[0]["rss_mib"] - 1, 4),

@@ -2,7 +2,8 @@
 the command server, the vision server and the referee. Nothing here knows about agents."""
 
 from .actions import STOP, BasicAction, Motion, arc, backward, forward, rotate_ccw, rotate_cw
-from .config import BLUE, TEAMS, YELLOW, WorldConfig
+from .config import WorldConfig
+from .frame import BLUE, TEAMS, YELLOW
 from .packets import BallDetection, RobotDetection, VisionPacket
 from .simulation import Frame, Simulation
 

@@ -1,8 +1,7 @@
 """Every constant of the simulated world, with its unit and where its default comes from.
 
-Units: metres, seconds, radians, kilograms. The frame of reference: origin at the centre of the
-field, x along the field toward the goal that the blue team attacks (the yellow goal), y to the
-left of x, angles counter-clockwise from +x. The teams keep their sides for the whole match.
+Units: metres, seconds, radians, kilograms; the frame of reference is frame.py's (origin at the
+centre of the field, x toward the goal the blue team attacks).
 
 The defaults model the league the paper's team played, the RoboCup E-League / Argentine
 championship for low-cost kits: a field the size of a table-tennis table (2.74 m x 1.525 m),
@@ -15,9 +14,6 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass, replace
-
-BLUE, YELLOW = "blue", "yellow"
-TEAMS = (BLUE, YELLOW)
 
 
 @dataclass(frozen=True)

@@ -1,4 +1,5 @@
-"""The vision packet: the only thing the executive layer sees of the world (specs/vision.md)."""
+"""The vision packet: the only thing the executive layer sees of the world (specs/world.md,
+"Vision server and the packet format")."""
 
 from __future__ import annotations
 

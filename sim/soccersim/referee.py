@@ -13,8 +13,9 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from .config import BLUE, TEAMS, YELLOW, FieldConfig, MatchConfig
-from .world import World, attack_direction
+from .config import FieldConfig, MatchConfig
+from .frame import BLUE, TEAMS, YELLOW, attack_direction, other_team
+from .world import World
 
 
 @dataclass(frozen=True)
@@ -23,10 +24,6 @@ class Event:
     kind: str  # "kickoff", "goal", "stuck", "half_time", "full_time"
     team: str | None = None  # who scored, or who kicks off
     detail: str = ""
-
-
-def other(team: str) -> str:
-    return YELLOW if team == BLUE else BLUE
 
 
 def formation(field: FieldConfig, team: str, players: int, kicking_off: bool,
@@ -102,7 +99,7 @@ class Referee:
             goal = Event(now, "goal", scorer,
                          f"{self.score[BLUE]}-{self.score[YELLOW]} (blue-yellow){by}")
             self.events.append(goal)
-            events += [goal, self._kickoff(now, other(scorer), "after a goal")]
+            events += [goal, self._kickoff(now, other_team(scorer), "after a goal")]
         elif now - self.half_start >= self.config.half_seconds:
             events += self._end_half(now)
         else:
@@ -124,7 +121,7 @@ class Referee:
         self.half_start = now
         half = Event(now, "half_time", None, f"half {self.half} begins")
         self.events.append(half)
-        kicking = other(self.first_kickoff) if self.half % 2 == 0 else self.first_kickoff
+        kicking = other_team(self.first_kickoff) if self.half % 2 == 0 else self.first_kickoff
         return [half, self._kickoff(now, kicking, f"start of half {self.half}")]
 
     @property

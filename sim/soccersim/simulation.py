@@ -15,7 +15,7 @@ from .config import WorldConfig
 from .packets import VisionPacket
 from .referee import Event, Referee
 from .vision import VisionServer
-from .world import World
+from .world import World, WorldState
 
 
 @dataclass(frozen=True)
@@ -27,6 +27,7 @@ class Frame:
     time: float
     packet: VisionPacket | None
     events: tuple[Event, ...]
+    state: WorldState  # the true state the camera imaged this frame
 
 
 class Simulation:
@@ -48,9 +49,30 @@ class Simulation:
     def finished(self) -> bool:
         return self.referee.finished
 
+    @property
+    def time(self) -> float:
+        """Simulated seconds since the kick-off of the match."""
+        return self.world.time
+
+    @property
+    def score(self) -> dict[str, int]:
+        """Goals per team so far."""
+        return dict(self.referee.score)
+
     def send(self, team: str, number: int, action: BasicAction) -> None:
         """The only way to move a robot: a basic action through the command server."""
         self.commands.send(team, number, action)
+
+    def disable(self, team: str, number: int) -> None:
+        """From now on the robot ignores the commands it receives (a fault: it has stopped
+        responding; its watchdog stops it)."""
+        self.commands.disabled.add((team, number))
+
+    def counters(self) -> dict[str, dict[str, int]]:
+        """What the command link and the camera did so far."""
+        return {"commands": dict(self.commands.totals().__dict__),
+                "vision": {"frames": self.vision.frames, "dropped": self.vision.dropped,
+                           "missed": self.vision.missed}}
 
     def step_frame(self) -> Frame:
         """One vision frame: physics steps (commands delivered, the referee watching after
@@ -62,8 +84,9 @@ class Simulation:
             events += self._update_referee()
             if self.referee.finished:
                 break
-        packet = self._update_vision()
-        frame = Frame(self.frame, self.world.time, packet, tuple(events))
+        state = self.world.state()
+        packet = self._update_vision(state)
+        frame = Frame(self.frame, self.world.time, packet, tuple(events), state)
         self.frame += 1
         return frame
 
@@ -76,5 +99,5 @@ class Simulation:
     def _update_referee(self) -> list[Event]:
         return self.referee.update(self.world.time)
 
-    def _update_vision(self) -> VisionPacket | None:
-        return self.vision.observe(self.frame, self.world.state())
+    def _update_vision(self, state: WorldState) -> VisionPacket | None:
+        return self.vision.observe(self.frame, state)

@@ -13,8 +13,9 @@ from collections import deque
 import numpy as np
 
 from .config import VisionConfig
+from .frame import wrap_angle
 from .packets import BallDetection, RobotDetection, VisionPacket
-from .world import WorldState, wrap_angle
+from .world import WorldState
 
 
 class VisionServer:

@@ -24,7 +24,8 @@ from typing import Any
 
 import pymunk
 
-from .config import BLUE, TEAMS, WorldConfig
+from .config import WorldConfig
+from .frame import TEAMS, wrap_angle
 
 # collision types, for the referee and for tests
 BALL_TYPE, ROBOT_TYPE, WALL_TYPE = 1, 2, 3
@@ -64,14 +65,6 @@ class WorldState:
     step: int
     ball: Pose
     robots: tuple[RobotState, ...]
-
-
-def wrap_angle(a: float) -> float:
-    """An angle in (-pi, pi]."""
-    a = math.fmod(a + math.pi, 2 * math.pi)
-    if a <= 0:
-        a += 2 * math.pi
-    return a - math.pi
 
 
 class Robot:
@@ -253,8 +246,3 @@ class World:
     def state(self) -> WorldState:
         return WorldState(self.time, self.steps, self.ball_state(),
                           tuple(r.state() for r in self.robots.values()))
-
-
-def attack_direction(team: str) -> float:
-    """+1 for the team that attacks toward +x (blue), -1 for the other."""
-    return 1.0 if team == BLUE else -1.0

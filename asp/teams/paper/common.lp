@@ -4,7 +4,7 @@
 % the beliefs the team shares, and the paper's desires with their importances.
 % Roles add their own desires, and the intention rules that serve them.
 % =============================================================================
-#include "../../sensorial.lp".
+#include "../../executive/sensorial.lp".
 #include "../common/field.lp".
 
 % ---- Beliefs -----------------------------------------------------------------

@@ -6,8 +6,8 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
-from ..generate import GeneratorConfig, generate_agent
 from ..latency import Latency, summarize
+from ..tools.generate import GeneratorConfig, generate_agent
 
 
 def synthetic_config(rules: int) -> GeneratorConfig:

@@ -24,6 +24,7 @@ import argparse
 import json
 import multiprocessing
 import platform
+import resource
 import tempfile
 import threading
 import time
@@ -40,8 +41,8 @@ from .. import paths
 from ..compiler import CompiledAgent, Selection, compile_agent
 from ..engine import Deliberator, deliberate_fresh
 from ..latency import Latency, summarize
-from ..reference import PrologError, PrologProcess
-from ..space import PerceptSpace
+from ..tools.reference.process import PrologError, PrologProcess
+from ..tools.space import PerceptSpace
 from .common import latency, synthetic_agent
 
 Symbol = clingo.Symbol
@@ -69,11 +70,9 @@ class BenchConfig:
 
 
 def rss_mib() -> float:
-    """Resident memory of this process (Linux /proc), in MiB."""
-    for line in Path("/proc/self/status").read_text().splitlines():
-        if line.startswith("VmRSS:"):
-            return int(line.split()[1]) / 1024.0
-    return float("nan")
+    """The peak resident memory of this process so far, in MiB (memory that keeps growing
+    raises the peak; on Linux ``ru_maxrss`` is in KiB)."""
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
 
 def _figure(lat: Latency) -> dict[str, float]:
@@ -88,10 +87,11 @@ def sampled_cycles(agent: CompiledAgent, count: int, seed: int = 1) -> Cycles:
     space = PerceptSpace(agent.program, seed)
     deliberator = Deliberator(agent)
     cycles: Cycles = []
+    running: Symbol | None = None
     for _ in range(count):
         percept = tuple(space.sample() or [])
-        cycles.append((percept, deliberator.running))
-        deliberator.cycle(percept)
+        cycles.append((percept, running))
+        running = deliberator.cycle(percept, running).running
     return cycles
 
 
@@ -173,7 +173,7 @@ def bench_agents(config: BenchConfig, prolog: PrologProcess | None,
 
 def _with_budget(seconds: float, prolog: PrologProcess, work: Callable[[], Any]) -> Any:
     """Run work against the reference; past the budget the process is killed (None)."""
-    timer = threading.Timer(seconds, prolog._process.kill)
+    timer = threading.Timer(seconds, prolog.kill)
     timer.start()
     try:
         return work()
@@ -196,10 +196,11 @@ def scaling_point(rules: int, cycles: int, prolog_budget: float, with_prolog: bo
         grounded = rss_mib()
         space = PerceptSpace(agent.program, 1)
         replay: Cycles = []
+        running: Symbol | None = None
         for _ in range(cycles + 20):
             percept = tuple(space.sample() or [])
-            replay.append((percept, deliberator.running))
-            deliberator.cycle(percept)
+            replay.append((percept, running))
+            running = deliberator.cycle(percept, running).running
         del space
         engine = Deliberator(agent)
         lat = latency(lambda i: engine.deliberate(*replay[i]), cycles, warmup=20)

@@ -10,9 +10,12 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from soccersim.actions import STOP, BasicAction, arc, forward, rotate_ccw, rotate_cw
+from pymunk import Vec2d
 
-from .geometry import Point, wrap
+from soccersim.actions import STOP, BasicAction, arc, forward, rotate_ccw, rotate_cw
+from soccersim.frame import wrap_angle
+
+from .geometry import unit
 from .sensorial import Seen
 
 CRUISE = 0.5  # m/s: the speed to travel at
@@ -29,22 +32,22 @@ def _quantised(action: BasicAction) -> BasicAction:
 def turn_toward(me: Seen, heading: float, speed: float = TURN) -> BasicAction:
     """A turn on the spot, proportional to the heading error: the link carries ten commands a
     second with some latency, so a faster turn overshoots."""
-    error = wrap(heading - me.theta)
+    error = wrap_angle(heading - me.theta)
     s = max(0.04, min(speed, abs(error) * 0.09))
     return _quantised(rotate_ccw(s) if error > 0 else rotate_cw(s))
 
 
-def drive_to(me: Seen, target: Point, speed: float = CRUISE, tolerance: float = 0.05,
+def drive_to(me: Seen, target: Vec2d, speed: float = CRUISE, tolerance: float = 0.05,
              ) -> tuple[BasicAction, bool]:
     """An arc toward ``target`` (a turn on the spot when it is well off the heading), and
     whether the robot is already within ``tolerance`` of it."""
     delta = target - me.point
-    dist = delta.norm()
+    dist = delta.length
     if dist < tolerance:
         return STOP, True
-    error = wrap(delta.angle() - me.theta)
+    error = wrap_angle(delta.angle - me.theta)
     if abs(error) > 1.0:
-        return turn_toward(me, delta.angle()), False
+        return turn_toward(me, delta.angle), False
     v = min(speed, 0.15 + 1.2 * dist) * max(0.3, math.cos(error))
     curvature = 2 * math.sin(error) / dist  # pure pursuit toward the target
     if abs(curvature) < 0.2:
@@ -52,9 +55,9 @@ def drive_to(me: Seen, target: Point, speed: float = CRUISE, tolerance: float = 
     return _quantised(arc(v, 1 / curvature)), False
 
 
-def behind(ball: Point, aim: Point, distance: float) -> Point:
+def behind(ball: Vec2d, aim: Vec2d, distance: float) -> Vec2d:
     """The point ``distance`` behind the ball, on the line from ``aim`` through the ball."""
-    return ball - (aim - ball).unit().scale(distance)
+    return ball - unit(aim - ball) * distance
 
 
 @dataclass(frozen=True)
@@ -65,24 +68,24 @@ class Bounds:
     half_width: float
     margin: float = 0.13  # the far corner of a prong, so the robot can still turn
 
-    def clamp(self, p: Point) -> Point:
+    def clamp(self, p: Vec2d) -> Vec2d:
         hl, hw = self.half_length - self.margin, self.half_width - self.margin
-        return Point(max(-hl, min(hl, p.x)), max(-hw, min(hw, p.y)))
+        return Vec2d(max(-hl, min(hl, p.x)), max(-hw, min(hw, p.y)))
 
-    def inside(self, p: Point) -> bool:
+    def inside(self, p: Vec2d) -> bool:
         return self.clamp(p) == p
 
 
-def wall_aim(ball: Point, aim: Point, bounds: Bounds) -> Point:
+def wall_aim(ball: Vec2d, aim: Vec2d, bounds: Bounds) -> Vec2d:
     """Near a side wall the robot cannot get behind the ball on the line to the aim: push it
     along the wall instead, toward the aim's end of the field."""
     if bounds.half_width - abs(ball.y) > 0.16:
         return aim
     ahead = 1.0 if aim.x >= ball.x else -1.0
-    return Point(ball.x + ahead * 0.6, ball.y)
+    return Vec2d(ball.x + ahead * 0.6, ball.y)
 
 
-def push_toward(me: Seen, ball: Point, aim: Point, speed: float, bounds: Bounds,
+def push_toward(me: Seen, ball: Vec2d, aim: Vec2d, speed: float, bounds: Bounds,
                 ) -> tuple[BasicAction, bool]:
     """Get behind the ball as seen from ``aim`` and push it there; the flag says whether the
     robot is pushing (behind the ball, facing the aim) this step.
@@ -91,31 +94,31 @@ def push_toward(me: Seen, ball: Point, aim: Point, speed: float, bounds: Bounds,
     else: first to a point beside and behind the ball (on the side with room), which puts the
     robot behind it."""
     aim = wall_aim(ball, aim, bounds)
-    u = (aim - ball).unit()
+    u = unit(aim - ball)
     rel = me.point - ball
     along, lateral = rel.dot(u), u.cross(rel)
     ideal = behind(ball, aim, BALL_OFFSET + 0.05)
     spot = bounds.clamp(ideal)
-    slack = 0.06 + (ideal - spot).norm()  # against a wall, push off-centre with a prong
+    slack = 0.06 + (ideal - spot).length  # against a wall, push off-centre with a prong
     if along < -0.05:
-        aligned = abs(wrap(u.angle() - me.theta)) < 0.5
+        aligned = abs(wrap_angle(u.angle - me.theta)) < 0.5
         if aligned and abs(lateral) < slack:
-            action, _ = drive_to(me, spot + u.scale(0.4), speed, tolerance=0.0)
+            action, _ = drive_to(me, spot + u * 0.4, speed, tolerance=0.0)
             return action, True
-        if (spot - me.point).norm() < 0.05:
-            return turn_toward(me, u.angle()), False
-        near = (spot - me.point).norm() < 0.25
+        if (spot - me.point).length < 0.05:
+            return turn_toward(me, u.angle), False
+        near = (spot - me.point).length < 0.25
         action, _ = drive_to(me, spot, CAREFUL if near else CRUISE, tolerance=0.0)
         return action, False
     # not behind the ball: go round it, never through it (that would push it back)
-    normal = Point(-u.y, u.x)
+    normal = Vec2d(-u.y, u.x)
     first = 1.0 if lateral >= 0 else -1.0
     for side in (first, -first):
-        waypoint = ball - u.scale(0.22) + normal.scale(0.18 * side)
+        waypoint = ball - u * 0.22 + normal * (0.18 * side)
         if bounds.inside(waypoint):
             break
     if along > -0.02 and abs(lateral) < 0.2:
         # in front of the ball, near the line: first step out to the side
-        waypoint = ball + normal.scale(0.24 * side) + u.scale(0.04)
+        waypoint = ball + normal * (0.24 * side) + u * 0.04
     action, _ = drive_to(me, bounds.clamp(waypoint), CRUISE, tolerance=0.0)
     return action, False

@@ -3,11 +3,11 @@ re-decided every step from the current state (section 3.2).
 
 A plan is started with its term (``goto(opPenArea,left)``) and then stepped once per frame:
 each step returns the basic action to send and the plan's status, running, succeeded or
-failed. A plan that succeeded or failed stops being the running plan, which the next
-deliberation cycle sees (running-plan preconditions read it).
+failed. The planner manager (planner.py) runs them.
 
-The library (names and arities) is declared once, in asp/plans.lp, which `bdi check --plans`
-reads; ``PLAN_TYPES`` implements exactly those, and a test holds the two equal.
+The library (names and arities) is declared once, in asp/executive/plans.lp, which
+`bdi check --plans` reads; ``PLAN_TYPES`` implements exactly those, and a test holds the two
+equal.
 """
 
 from __future__ import annotations
@@ -19,12 +19,15 @@ from dataclasses import dataclass
 from enum import StrEnum
 
 import clingo
+from pymunk import Vec2d
 
 from soccersim.actions import STOP, BasicAction, Motion, backward
+from soccersim.frame import wrap_angle
 
 from .control import BALL_OFFSET, CRUISE, Bounds, drive_to, push_toward, turn_toward
-from .geometry import LANES, ZONES, Point, wrap
-from .sensorial import Key, Seen, TeamView
+from .geometry import LANES, ZONES, unit
+from .names import Key, robot_key
+from .sensorial import Seen, TeamView
 
 BACK = backward(0.3)  # the reflex of a stuck robot
 
@@ -59,12 +62,7 @@ class Context:
 
     def key(self, name: str) -> Key | None:
         """A relative robot name (me, t1, o2) as a robot key."""
-        other = "yellow" if self.view.team == "blue" else "blue"
-        if name == "me":
-            return (self.view.team, self.me)
-        if len(name) == 2 and name[0] in "to" and name[1].isdigit():
-            return (self.view.team if name[0] == "t" else other, int(name[1]))
-        return None
+        return robot_key(self.view.team, name, self.me)
 
 
 class Plan(ABC):
@@ -78,7 +76,7 @@ class Plan(ABC):
         self.term = term
         self.context = context
         self.started = context.now
-        self._anchor: tuple[float, Point, float] | None = None
+        self._anchor: tuple[float, Vec2d, float] | None = None
         self._backing_until = -1.0
 
     def step(self) -> tuple[BasicAction, Status]:
@@ -103,8 +101,8 @@ class Plan(ABC):
             self._anchor = None
             return False
         anchor = self._anchor
-        if anchor is None or (me.point - anchor[1]).norm() > self.STUCK_DISTANCE or \
-                abs(wrap(me.theta - anchor[2])) > self.STUCK_TURN:
+        if anchor is None or (me.point - anchor[1]).length > self.STUCK_DISTANCE or \
+                abs(wrap_angle(me.theta - anchor[2])) > self.STUCK_TURN:
             self._anchor = (now, me.point, me.theta)
             return False
         if now - anchor[0] > self.STUCK_TIME:
@@ -158,7 +156,7 @@ class BallPlan(Plan):
     release = 0.35  # m/s of ball speed toward the aim that counts as a sent ball
 
     @abstractmethod
-    def aim(self, me: Seen, ball: Seen) -> Point | None: ...
+    def aim(self, me: Seen, ball: Seen) -> Vec2d | None: ...
 
     def act(self, me: Seen) -> tuple[BasicAction, Status]:
         ball = self.context.ball()
@@ -173,10 +171,10 @@ class BallPlan(Plan):
         action, _ = push_toward(me, ball.point, aim, self.speed, self.context.bounds)
         return action, Status.RUNNING
 
-    def done(self, me: Seen, ball: Seen, aim: Point) -> Status | None:
+    def done(self, me: Seen, ball: Seen, aim: Vec2d) -> Status | None:
         """Succeeded once the ball runs toward the aim, away from us."""
-        toward = ball.velocity.dot((aim - ball.point).unit())
-        away = (ball.point - me.point).norm() > 0.2
+        toward = ball.velocity.dot(unit(aim - ball.point))
+        away = (ball.point - me.point).length > 0.2
         return Status.SUCCEEDED if toward > self.release and away else None
 
 
@@ -188,17 +186,17 @@ class Shoot(BallPlan):
     timeout = 10.0
     rolling_deceleration = 0.35  # m/s^2, the league's ball on felt (sim/soccersim/config.py)
 
-    def aim(self, me: Seen, ball: Seen) -> Point | None:
+    def aim(self, me: Seen, ball: Seen) -> Vec2d | None:
         goal = self.context.view.geometry.their_goal()
         # aim inside the mouth, on the side of the ball
         half = self.context.view.geometry.field.goal_width / 2 - 0.08
-        return Point(goal.x + 0.1, max(-half, min(half, ball.point.y * 0.5)))
+        return Vec2d(goal.x + 0.1, max(-half, min(half, ball.point.y * 0.5)))
 
-    def done(self, me: Seen, ball: Seen, aim: Point) -> Status | None:
-        toward = ball.velocity.dot((aim - ball.point).unit())
+    def done(self, me: Seen, ball: Seen, aim: Vec2d) -> Status | None:
+        toward = ball.velocity.dot(unit(aim - ball.point))
         distance = self.context.view.geometry.field.half_length - ball.point.x
         reaches = toward > 0 and toward * toward >= 2 * self.rolling_deceleration * distance
-        away = (ball.point - me.point).norm() > 0.2
+        away = (ball.point - me.point).length > 0.2
         return Status.SUCCEEDED if reaches and away else None
 
 
@@ -212,10 +210,10 @@ class Kick(BallPlan):
         super().__init__(term, context)
         self.heading: float | None = None
 
-    def aim(self, me: Seen, ball: Seen) -> Point | None:
+    def aim(self, me: Seen, ball: Seen) -> Vec2d | None:
         if self.heading is None:  # straight ahead: the way from the robot to the ball, fixed
-            self.heading = (ball.point - me.point).angle()
-        return ball.point + Point(math.cos(self.heading), math.sin(self.heading))
+            self.heading = (ball.point - me.point).angle
+        return ball.point + Vec2d(math.cos(self.heading), math.sin(self.heading))
 
 
 class Pass(BallPlan):
@@ -224,7 +222,7 @@ class Pass(BallPlan):
     speed = 0.45
     timeout = 6.0
 
-    def aim(self, me: Seen, ball: Seen) -> Point | None:
+    def aim(self, me: Seen, ball: Seen) -> Vec2d | None:
         key = self.context.key(_name(self.term, 0))
         if key is None or key[0] != self.context.view.team:
             return None
@@ -237,13 +235,13 @@ class Clear(BallPlan):
 
     timeout = 6.0
 
-    def aim(self, me: Seen, ball: Seen) -> Point | None:
+    def aim(self, me: Seen, ball: Seen) -> Vec2d | None:
         """Long and forward, toward the near side of the opponent half."""
         geo = self.context.view.geometry
         side = 1.0 if ball.point.y >= 0 else -1.0
-        return Point(geo.field.half_length, side * 0.4 * geo.field.half_width)
+        return Vec2d(geo.field.half_length, side * 0.4 * geo.field.half_width)
 
-    def done(self, me: Seen, ball: Seen, aim: Point) -> Status | None:
+    def done(self, me: Seen, ball: Seen, aim: Vec2d) -> Status | None:
         geo = self.context.view.geometry
         if ball.point.x > geo.band_edges[1]:  # out of our two defensive bands
             return Status.SUCCEEDED
@@ -256,17 +254,17 @@ class DribbleTo(BallPlan):
     speed = 0.45  # slower would only let the chasers catch up
     timeout = 12.0
 
-    def aim(self, me: Seen, ball: Seen) -> Point | None:
+    def aim(self, me: Seen, ball: Seen) -> Vec2d | None:
         zone, lane = _name(self.term, 0), _name(self.term, 1)
         if zone not in ZONES or lane not in LANES:
             return None
         return self.context.view.geometry.cell_centre(zone, lane)
 
-    def done(self, me: Seen, ball: Seen, aim: Point) -> Status | None:
+    def done(self, me: Seen, ball: Seen, aim: Vec2d) -> Status | None:
         zone, lane = _name(self.term, 0), _name(self.term, 1)
         if self.context.view.geometry.in_cell(ball.point, zone, lane):
             return Status.SUCCEEDED
-        if (ball.point - me.point).norm() > 0.5:
+        if (ball.point - me.point).length > 0.5:
             return Status.FAILED  # the ball got away
         return None
 
@@ -291,11 +289,11 @@ class Guard(Plan):
             y = ball.point.y + ball.velocity.y * (line - ball.point.x) / ball.velocity.x
         else:
             y = ball.point.y * 0.6
-        spot = Point(line, max(-half, min(half, y)))
-        if (spot - me.point).norm() > 0.04:
+        spot = Vec2d(line, max(-half, min(half, y)))
+        if (spot - me.point).length > 0.04:
             action, _ = drive_to(me, spot, CRUISE, tolerance=0.02)
             return action, Status.RUNNING
-        facing = 0.0 if ball is None else (ball.point - me.point).angle()
+        facing = 0.0 if ball is None else (ball.point - me.point).angle
         if abs(facing) > 1.2:
             facing = 1.2 if facing > 0 else -1.2
         if abs(facing - me.theta) > 0.25:
@@ -316,7 +314,7 @@ class Mark(Plan):
         if seen is None:
             return STOP, Status.FAILED
         goal = self.context.view.geometry.own_goal()
-        spot = seen.point + (goal - seen.point).unit().scale(0.28)
+        spot = seen.point + unit(goal - seen.point) * 0.28
         action, _ = drive_to(me, spot, CRUISE, tolerance=0.05)
         return action, Status.RUNNING
 
@@ -334,12 +332,12 @@ PLAN_TYPES: dict[tuple[str, int], Callable[[clingo.Symbol, Context], Plan]] = {
 }
 
 
-class UnknownPlan(ValueError):
-    pass
+class NoSchematicPlan(ValueError):
+    """A selected plan that the plan library does not implement."""
 
 
 def start_plan(term: clingo.Symbol, context: Context) -> Plan:
     factory = PLAN_TYPES.get((term.name, len(term.arguments)))
     if factory is None:
-        raise UnknownPlan(f"{term}: no schematic plan {term.name}/{len(term.arguments)}")
+        raise NoSchematicPlan(f"{term}: no schematic plan {term.name}/{len(term.arguments)}")
     return factory(term, context)

@@ -1,4 +1,4 @@
-"""The sensorial sub-layer: vision packets in, one percept per agent out (specs/sensorial.md).
+"""The sensorial sub-layer: vision packets in, one percept per agent out (specs/executive.md).
 
 A team keeps one world model, fed by the shared camera: the latest estimate of every object in
 the team's frame and when it was last seen. An object missing from a packet (or from a lost
@@ -8,7 +8,7 @@ else is said about it.
 
 What is inferred by arithmetic over coordinates lives here (zones and lanes, who has the ball,
 who is closest, distances, blocked paths, the score state); what is inferred by rules over these
-facts lives in the agents' ``.lp`` files. The atoms are those asp/sensorial.lp declares.
+facts lives in the agents' ``.lp`` files. The atoms are those asp/executive/sensorial.lp declares.
 """
 
 from __future__ import annotations
@@ -19,13 +19,15 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 
 import clingo
+from pymunk import Vec2d
 
 from soccersim.config import FieldConfig
+from soccersim.frame import attack_direction, other_team, wrap_angle
 from soccersim.packets import VisionPacket
 
-from .geometry import FieldGeometry, Point, direction, wrap
+from .geometry import FieldGeometry
+from .names import Key, robot_name
 
-Key = tuple[str, int]  # a robot: (team, shirt number)
 F = clingo.Function
 
 
@@ -60,17 +62,17 @@ class Estimate:
     seen: float  # simulated time of the image it comes from
 
     @property
-    def point(self) -> Point:
-        return Point(self.x, self.y)
+    def point(self) -> Vec2d:
+        return Vec2d(self.x, self.y)
 
 
 @dataclass(frozen=True)
 class Seen:
     """An estimate as the agents use it now: where, and whether it is stale."""
 
-    point: Point
+    point: Vec2d
     theta: float
-    velocity: Point
+    velocity: Vec2d
     stale: bool
 
 
@@ -80,7 +82,7 @@ class TeamView:
     def __init__(self, team: str, field: FieldConfig, players: int,
                  config: SensorialConfig | None = None) -> None:
         self.team = team
-        self.d = direction(team)
+        self.d = attack_direction(team)
         self.geometry = FieldGeometry(field)
         self.config = config or SensorialConfig()
         self.players = players
@@ -105,7 +107,7 @@ class TeamView:
             b = packet.ball
             self.ball = Estimate(d * b.x, d * b.y, 0.0, d * b.vx, d * b.vy, packet.timestamp)
         for r in packet.robots:
-            theta = r.theta if d > 0 else wrap(r.theta + math.pi)
+            theta = r.theta if d > 0 else wrap_angle(r.theta + math.pi)
             self.robots[(r.team, r.number)] = Estimate(d * r.x, d * r.y, theta, d * r.vx,
                                                        d * r.vy, packet.timestamp)
 
@@ -125,8 +127,8 @@ class TeamView:
             return None
         point = e.point
         if rolling and age > 0:  # the ball rolls on: where it should be now
-            point = Point(e.x + e.vx * age, e.y + e.vy * age)
-        return Seen(point, e.theta, Point(e.vx, e.vy), age > self.config.stale_after)
+            point = Vec2d(e.x + e.vx * age, e.y + e.vy * age)
+        return Seen(point, e.theta, Vec2d(e.vx, e.vy), age > self.config.stale_after)
 
     def seen_ball(self) -> Seen | None:
         return self._seen(self.ball, rolling=True)
@@ -135,22 +137,19 @@ class TeamView:
         return self._seen(self.robots.get(key), rolling=False)
 
     def keys(self) -> list[Key]:
-        other = "yellow" if self.team == "blue" else "blue"
-        return [(t, n) for t in (self.team, other) for n in range(self.players)]
+        return [(t, n) for t in (self.team, other_team(self.team)) for n in range(self.players)]
 
     # -- names, relative to one agent
     def name(self, key: Key, me: int) -> str:
         """A robot's name as the agent numbered ``me`` sees it: me, t0..t3, o0..o3."""
         cached = self._names.get((key, me))
         if cached is None:
-            team, number = key
-            mine = "me" if number == me else f"t{number}"
-            cached = self._names[(key, me)] = mine if team == self.team else f"o{number}"
+            cached = self._names[(key, me)] = robot_name(self.team, key, me)
         return cached
 
     # -- the percept
     def percept(self, me: int, ours: int, theirs: int) -> list[clingo.Symbol]:
-        """The sensed atoms of the agent with shirt number ``me`` (asp/sensorial.lp)."""
+        """The sensed atoms of the agent with shirt number ``me`` (asp/executive/sensorial.lp)."""
         cfg, geo = self.config, self.geometry
         atoms: list[clingo.Symbol] = []
         zone, lane = geo.zone, geo.lane
@@ -198,7 +197,7 @@ class TeamView:
         # the straight ways from me
         mine = robots.get((self.team, me))
         if mine is not None:
-            targets: list[tuple[str, Point, Key | None]] = [
+            targets: list[tuple[str, Vec2d, Key | None]] = [
                 ("goal", geo.their_goal(), None)]
             if ball is not None:
                 targets.append((ball_name, ball.point, None))
@@ -221,13 +220,13 @@ class TeamView:
             seen = robots[key]
             if seen is None or dist > cfg.possession_distance:
                 continue
-            bearing = wrap((ball.point - seen.point).angle() - seen.theta)
+            bearing = wrap_angle((ball.point - seen.point).angle - seen.theta)
             if abs(bearing) < cfg.possession_bearing:
                 holders.append((dist, key))
         return min(holders)[1] if holders else None
 
 
-def blocked(start: Point, end: Point, others: Iterable[Point], margin: float) -> bool:
+def blocked(start: Vec2d, end: Vec2d, others: Iterable[Vec2d], margin: float) -> bool:
     """Whether some point lies within ``margin`` of the segment start-end, between its ends
     (ignoring the last ``margin`` before the end: the target itself stands there)."""
     sx, sy = start.x, start.y

@@ -13,15 +13,14 @@ from dataclasses import dataclass
 import clingo
 from clingo import ast
 
-from .engine import Inadmissible, PerceptError, UnknownAtoms, UnknownPlan
-from .errors import BdiError, Diagnostic, Location, error
-from .language import (
+from ..engine import Inadmissible, PerceptError, UnknownAtoms, UnknownRunningPlan
+from ..errors import BdiError, Diagnostic, Location, error
+from ..language import AgentProgram, parse_files
+from ..language.syntax import (
     INTERNAL_PREFIX,
     RESERVED,
-    AgentProgram,
     global_variables,
     location_of,
-    parse_files,
     term_signatures,
     variables_in,
 )
@@ -46,7 +45,7 @@ class PerceptFile:
 def read_percept(path: str) -> PerceptFile:
     """Read one percept file; anything but ground facts is bad input."""
     parsed = parse_files([path], allow_empty=True)
-    problems: list[Diagnostic] = [d for d in parsed.diagnostics if d.severity.value == "error"]
+    problems: list[Diagnostic] = list(parsed.errors)
     atoms: list[tuple[clingo.Symbol, Location]] = []
     for stmt in parsed.statements:
         if stmt.ast_type in (ast.ASTType.Program, ast.ASTType.Comment):
@@ -113,7 +112,7 @@ def explain_percept_error(exc: PerceptError, program: AgentProgram,
                 loc,
             ))
         return BdiError(diags)
-    if isinstance(exc, UnknownPlan):
+    if isinstance(exc, UnknownRunningPlan):
         return BdiError.single(
             "running", f"--running {exc.plan}: not a plan this agent's rules can propose")
     if isinstance(exc, Inadmissible):

@@ -1,6 +1,6 @@
 """The consistency checker: properties of a rule base proved over every admissible perception.
 
-Static checks read the classified rules (python/bdi/language.py). Semantic checks ground the
+Static checks read the classified rules (python/bdi/language). Semantic checks ground the
 agent with the engine's own encoding plus ``asp/check/properties.lp``, leave every sensed
 external and the running plan free, and let clingo decide (specs/checks.md):
 
@@ -22,25 +22,15 @@ from typing import Any
 import clingo
 from clingo import ast
 
-from . import paths
-from .compiler import CompiledAgent, rewrite
-from .engine import GroundingMessages
-from .errors import BdiError, Diagnostic, Location, Severity, error, warning
-from .language import (
-    RESERVED,
-    RUNNING,
-    AgentProgram,
-    IntentionRule,
-    Signature,
-    body_atoms,
-    location_of,
-    read_agent,
-    term_signatures,
-)
+from .. import paths
+from ..compiler import CompiledAgent, rewrite
+from ..engine.ground import GroundingMessages, ground, running_literals, sensed_literals
+from ..errors import BdiError, Diagnostic, Location, Severity, error, warning
+from ..language import AgentProgram, IntentionRule, read_agent
+from ..language.syntax import RESERVED, Signature, body_atoms, location_of, term_signatures
 from .space import choice_over
 
-PROPERTIES = paths.ASP_DIR / "check" / "properties.lp"
-PLAN_LIBRARY = paths.ASP_DIR / "plans.lp"
+PLAN_LIBRARY = paths.PLAN_LIBRARY
 
 Symbol = clingo.Symbol
 
@@ -220,40 +210,23 @@ def _ground(agent: CompiledAgent) -> tuple[clingo.Control | None, list[Diagnosti
                                           list[Location]]:
     """Ground for checking; on unsafe rules, the errors and where those rules start."""
     messages = GroundingMessages()
-    control = clingo.Control(logger=messages, message_limit=1000)
-    with ast.ProgramBuilder(control) as builder:
-        for stmt in agent.statements:
-            builder.add(stmt)
-    for path in (paths.ENGINE_ENTRY, paths.selection_file("aggregate"), PROPERTIES):
-        control.load(str(path))
-    control.add("witness", [], _witness_part(agent.program))
     try:
-        control.ground([("base", [])])
-    except RuntimeError:
+        control, _ = ground(agent, extra_files=[paths.CHECK_PROPERTIES], messages=messages)
+    except BdiError:
         return None, messages.errors, messages.rule_locations
-    if messages.errors:
-        return None, messages.errors, messages.rule_locations
+    control.add("witness", [], _witness_part(agent.program))
     return control, [], []
 
 
-@dataclass
 class _Space:
     """The grounded agent with every sensed atom and the running plan free."""
 
-    program: AgentProgram
-    control: clingo.Control
-
-    def __post_init__(self) -> None:
-        atoms = self.control.symbolic_atoms
-        self.sensed: list[tuple[Symbol, int]] = []
-        for name, arity in sorted(self.program.sensed_signatures):
-            for atom in atoms.by_signature(name, arity):
-                if atom.is_external:
-                    self.sensed.append((atom.symbol, atom.literal))
-        self.running: list[tuple[Symbol, int]] = [
-            (atom.symbol.arguments[0], atom.literal)
-            for atom in atoms.by_signature(RUNNING, 1) if atom.is_external]
-        for _, literal in self.sensed + self.running:
+    def __init__(self, program: AgentProgram, control: clingo.Control) -> None:
+        self.program = program
+        self.control = control
+        self.sensed = list(sensed_literals(control, program.sensed_signatures).items())
+        self.plans = list(running_literals(control).items())
+        for _, literal in self.sensed + self.plans:
             self.control.assign_external(literal, None)
         self.witnesses_ready = False
 
@@ -284,7 +257,7 @@ class _Space:
 
         def on_model(model: clingo.Model) -> None:
             percept = tuple(sorted((s for s, lit in self.sensed if model.is_true(lit)), key=str))
-            running = [p for p, lit in self.running if model.is_true(lit)]
+            running = [p for p, lit in self.plans if model.is_true(lit)]
             found.append((Witness(percept, running[0] if running else None),
                           list(model.symbols(atoms=True))))
 

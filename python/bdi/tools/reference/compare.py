@@ -16,13 +16,13 @@ from typing import Any
 
 import clingo
 
-from .compiler import CompiledAgent, compile_agent
-from .engine import Deliberation, Deliberator
-from .errors import BdiError
-from .generate import generate_agent
-from .reference import PrologProcess, ReferenceAgent
-from .report import deliberation_json
-from .space import PerceptSpace
+from ...compiler import CompiledAgent, compile_agent
+from ...engine import Deliberation, Deliberator
+from ...errors import BdiError
+from ...match.trace import deliberation_json
+from ..generate import generate_agent
+from ..space import PerceptSpace
+from .process import PrologProcess, ReferenceAgent
 
 Symbol = clingo.Symbol
 Percept = list[Symbol]
@@ -123,7 +123,7 @@ class Comparator:
 
     def exhaustive(self, limit: int) -> Comparison:
         """Every admissible percept under every running plan (and none): a proof, not a sample."""
-        plans: list[Symbol | None] = [None, *sorted(self.deliberator.plans)]
+        plans: list[Symbol | None] = [None, *self.deliberator.plans]
         space = PerceptSpace(self.agent.program, 0)
         cap = max(COUNT_CAP, limit)
         count = space.count(cap)

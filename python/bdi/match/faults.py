@@ -16,6 +16,9 @@ stall=         ``TEAM/NUMBER:P``: that agent's solve stalls past its time budget
 =============  ==========================================================================
 
 Every random choice comes from the match seed, so a seed gives the same match, faults included.
+The match installs them: world faults through the world's configuration and
+``Simulation.disable``, stalls as a hook on the agent's cycle with a propagator on its solves
+(the executive layer knows nothing of faults).
 """
 
 from __future__ import annotations
@@ -28,9 +31,12 @@ from typing import Any
 import clingo
 import numpy as np
 
-from soccersim.config import TEAMS, WorldConfig
+from soccersim.config import WorldConfig
+from soccersim.frame import TEAMS
 
-from .errors import BdiError
+from ..engine import Cycle
+from ..errors import BdiError
+from ..executive.agent import RobotAgent
 
 _ROBOT = re.compile(r"^(blue|yellow)/(\d+)$")
 
@@ -148,3 +154,28 @@ class StallPropagator(clingo.Propagator):
             seconds, self.pending = self.pending, 0.0
             self.stalled += 1
             time.sleep(seconds)
+
+
+class StallFault:
+    """The stall fault of one agent: a share of its cycles, drawn from the seed every cycle,
+    solve past the time budget. Installed as a hook of the agent's cycle."""
+
+    def __init__(self, share: float, rng: np.random.Generator) -> None:
+        self.share = share
+        self.rng = rng
+        self.propagator = StallPropagator()
+
+    @property
+    def stalled(self) -> int:
+        return self.propagator.stalled
+
+    def install(self, agent: RobotAgent) -> None:
+        agent.deliberator.add_propagator(self.propagator)
+        agent.hooks.append(self)
+
+    def before_deliberation(self, agent: RobotAgent) -> None:
+        if self.rng.random() < self.share:  # drawn every cycle, so the schedule follows the seed
+            self.propagator.pending = 1.5 * (agent.deliberator.budget or 0.01)
+
+    def after_deliberation(self, agent: RobotAgent, cycle: Cycle | None) -> None:
+        self.propagator.pending = 0.0  # a reused cycle did not solve: no stall

@@ -1,13 +1,45 @@
 % =============================================================================
-% The sensorial sub-layer's interface (section 3.2 of the paper; specs/sensorial.md).
+% The sensorial sub-layer's interface (section 3.2 of the paper; specs/executive.md,
+% implemented by python/bdi/executive/sensorial.py).
 %
 % Every cycle the executive layer turns the latest vision packet (and the
 % referee's score) into these atoms, for one agent. Names are relative to the
 % agent: `me`, its teammates t0..t3 (by shirt number; t0 is the goalkeeper) and
 % the opponents o0..o3; the field is seen in the team's own frame, attacking
 % toward the opponent penalty area, `left` to the left of that direction.
-% A team agent includes this file and asp/teams/common/field.lp.
+% Every team agent includes this file; it grounds on its own.
 % =============================================================================
+
+% ---- Domains (strict information) --------------------------------------------
+% - band/2, zone/1 ------------------------------------------------------------
+%* band(N, Zone): the zone bands across the field, N = 0 (our penalty area) to 4
+   (theirs); the executive layer reads their order from here. *%
+band(0, myPenArea). band(1, myArea). band(2, middle). band(3, opArea). band(4, opPenArea).
+zone(Z) :- band(_, Z).
+
+% - laneSide/2, lane/1 --------------------------------------------------------
+%* laneSide(Lane, S): the three lanes along the field; S is the side of the
+   field's middle line the lane lies on (+1 left, -1 right, in the team's frame). *%
+laneSide(left, 1). laneSide(center, 0). laneSide(right, -1).
+lane(L) :- laneSide(L, _).
+
+% - robots --------------------------------------------------------------------
+% me, our teammates by shirt number (t0 the goalkeeper), the opponents.
+teamMate(t0; t1; t2; t3).
+opponent(o0; o1; o2; o3).
+robot(me).
+robot(R) :- teamMate(R).
+robot(R) :- opponent(R).
+ourRobot(me).
+ourRobot(R) :- teamMate(R).
+object(R) :- robot(R).
+object(ball).
+
+% - domains of the other sensed predicates --------------------------------------
+ballDirection(toUs; toThem).
+distance(near; mid; far).
+target(ball; goal).
+target(R) :- teamMate(R).
 
 % ---- Basic information (coordinates, quantised) ------------------------------
 %* pos(Zone, Lane, Object): Object is in that zone band and lane. *%

@@ -1,7 +1,9 @@
 """Rerun recordings of matches: the field, and every robot's mind. All rerun calls live here.
 
 A match records only when asked (``bdi match --record FILE.rrd``): the match loop checks for a
-recorder before calling it, and this module is imported only then. The recorder gathers each
+recorder before calling it, and this module is imported only then. The recorder takes each
+frame's report (the true world, the packet, each robot's step and the trace's record of it)
+and nothing else. The recorder gathers each
 frame's data and sends it in columns (``rr.send_columns``) every ``flush_frames`` frames, which
 costs a fraction of one log call per entity per frame.
 
@@ -28,17 +30,19 @@ import os
 from collections import defaultdict
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import rerun as rr
 import rerun.blueprint as rrb
 
-from soccersim import BLUE
 from soccersim.config import WorldConfig
 
-from .engine import symbol_text
-from .executive.geometry import FieldGeometry
+from ..executive.agent import Step
+from ..executive.geometry import FieldGeometry
+
+if TYPE_CHECKING:
+    from .loop import FrameReport
 
 TEAM_COLOURS = {"blue": (60, 120, 255), "yellow": (240, 200, 40)}
 BALL_COLOUR = (255, 120, 0)
@@ -133,6 +137,32 @@ def blueprint(agents: list[str]) -> rrb.Blueprint:
         collapse_panels=True)
 
 
+def _mind(record: dict[str, Any], step: Step) -> dict[str, str]:
+    """What the recording shows of a robot's mind at one cycle: the trace's record of it."""
+    selected = record.get("selected")
+    return {
+        "justified": ", ".join(f"{j['desire']}:{j['importance']}"
+                               for j in record.get("justified", [])),
+        "applicable": ", ".join(f"{a['plan']}:{a['importance']}@{a['rule']}"
+                                for a in record.get("applicable", [])),
+        "selected": ("(percept refused)" if step.cycle is None else
+                     "nothing" if selected is None else selected["plan"]),
+        "reactive": "yes" if record.get("reaction") else "no",
+        "running": record.get("running") or "none",
+        "status": step.status,
+        "action": str(step.action),
+        "problem": step.problem,
+    }
+
+
+def _mind_text(mind: dict[str, str]) -> str:
+    reactive = " (reactive rule)" if mind["reactive"] == "yes" else ""
+    text = (f"selected {mind['selected']}{reactive} | running {mind['running']} "
+            f"[{mind['status']}] | action {mind['action']} | justified "
+            f"{mind['justified'] or '-'} | applicable {mind['applicable'] or '-'}")
+    return text + (f" | {mind['problem']}" if mind["problem"] else "")
+
+
 def display_available() -> bool:
     return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
 
@@ -178,33 +208,32 @@ class Recorder:
         self._row(path + "/trail", "strip", frame, time, strip=[*trail[::3], point],
                   colour=colour)
 
-    def observe(self, match: Any, report: Any) -> None:
+    def observe(self, report: FrameReport) -> None:
         """Take one frame (called by the match after each step)."""
         frame, now = report.index, report.time
-        world = match.sim.world
-        ball = world.ball_state()
+        world = report.world
+        ball = world.ball
         point = _flip(ball.x, ball.y)
         self._row("field/ball", "point", frame, now, point=point,
                   radius=self.config.ball.radius, colour=BALL_COLOUR, label="")
         self._trail("field/ball", frame, now, point, BALL_COLOUR)
         size = self.config.robot.size
-        for agent, step in zip(match.agents, report.steps, strict=True):
-            name = f"{agent.team}/{agent.number}"
-            pose = world.robots[(agent.team, agent.number)].state().pose
-            colour = TEAM_COLOURS[agent.team]
-            mind = self._mind(agent, step)
+        poses = {f"{r.team}/{r.number}": r.pose for r in world.robots}
+        records = report.records or ({},) * len(report.steps)
+        for name, step, record in zip(report.agents, report.steps, records, strict=True):
+            team = name.split("/")[0]
+            pose = poses[name]
+            colour = TEAM_COLOURS[team]
+            mind = _mind(record, step)
             self._row(f"field/robots/{name}", "robot", frame, now,
                       strip=robot_outline(pose.x, pose.y, pose.theta, size), colour=colour,
-                      label=f"{agent.team[0]}{agent.number} {mind['selected']}", **mind)
+                      label=f"{team[0]}{name.split('/')[1]} {mind['selected']}", **mind)
             self._trail(f"field/robots/{name}", frame, now, _flip(pose.x, pose.y), colour)
-            self._row(f"minds/{name}", "text", frame, now, text=self._mind_text(mind),
+            self._row(f"minds/{name}", "text", frame, now, text=_mind_text(mind),
                       level="INFO" if step.cycle is not None else "WARN")
-            self._row(f"latency/{name}", "scalar", frame, now,
-                      value=agent.counters.latencies_ms[-1] if agent.counters.latencies_ms
-                      else 0.0)
-            now_justified = {} if step.cycle is None else {
-                symbol_text(j.desire): float(j.importance)
-                for j in step.cycle.deliberation.justified}
+            self._row(f"latency/{name}", "scalar", frame, now, value=step.latency_ms)
+            now_justified = {j["desire"]: float(j["importance"])
+                             for j in record.get("justified", [])}
             known = self.desires[name]
             known.update(now_justified)
             for desire in known:  # a gap, not a ramp, while a desire is not justified
@@ -233,38 +262,6 @@ class Recorder:
         v = self.config.vision
         return bool(v.position_noise or v.angle_noise or v.miss_probability or
                     v.drop_probability or v.delay_frames)
-
-    @staticmethod
-    def _mind(agent: Any, step: Any) -> dict[str, str]:
-        cycle = step.cycle
-        if cycle is None:
-            running = agent.deliberator.running
-            return {"justified": "", "applicable": "", "selected": "(percept refused)",
-                    "reactive": "", "running": "None" if running is None else symbol_text(running),
-                    "status": step.status, "action": str(step.action),
-                    "problem": step.problem}
-        d = cycle.deliberation
-        selected = d.selected
-        return {
-            "justified": ", ".join(f"{symbol_text(j.desire)}:{j.importance}"
-                                   for j in d.justified),
-            "applicable": ", ".join(f"{symbol_text(a.plan)}:{a.importance}@{a.rule}"
-                                    for a in d.applicable),
-            "selected": "nothing" if selected is None else symbol_text(selected.plan),
-            "reactive": "yes" if d.reaction is not None else "no",
-            "running": "none" if cycle.running is None else symbol_text(cycle.running),
-            "status": step.status,
-            "action": str(step.action),
-            "problem": step.problem,
-        }
-
-    @staticmethod
-    def _mind_text(mind: dict[str, str]) -> str:
-        reactive = " (reactive rule)" if mind["reactive"] == "yes" else ""
-        text = (f"selected {mind['selected']}{reactive} | running {mind['running']} "
-                f"[{mind['status']}] | action {mind['action']} | justified "
-                f"{mind['justified'] or '-'} | applicable {mind['applicable'] or '-'}")
-        return text + (f" | {mind['problem']}" if mind["problem"] else "")
 
     # -- sending
     def flush(self) -> None:
@@ -310,6 +307,3 @@ class Recorder:
 
 def recording_id(blue: str, yellow: str, seed: int) -> str:
     return f"{Path(blue).name}-vs-{Path(yellow).name}-seed{seed}"
-
-
-__all__ = ["BLUE", "Recorder", "display_available", "recording_id"]

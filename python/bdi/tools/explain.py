@@ -13,9 +13,7 @@ each rule that did not apply, the first literal of its body that fails.
 
 from __future__ import annotations
 
-import gzip
-import json
-from collections.abc import Iterator, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -23,45 +21,13 @@ from typing import Any
 import clingo
 from clingo import ast
 
-from . import paths
-from .compiler import CompiledAgent, compile_agent
-from .errors import BdiError
-from .language import RUNNING, AgentProgram, IntentionRule, body_atoms, variables_in
+from ..compiler import CompiledAgent, compile_agent
+from ..engine.ground import ground
+from ..language import IntentionRule
+from ..language.syntax import variables_in
+from ..match.trace import find_cycle
 
 Symbol = clingo.Symbol
-
-
-def trace_lines(path: Path) -> Iterator[dict[str, Any]]:
-    if not path.is_file():
-        raise BdiError.single("read", f"cannot read {path}: no such file")
-    opener = gzip.open if path.suffix == ".gz" else open
-    with opener(path, "rt", encoding="utf-8") as f:
-        for number, line in enumerate(f, 1):
-            try:
-                yield json.loads(line)
-            except json.JSONDecodeError:
-                raise BdiError.single("trace", f"{path}:{number}: not a JSON line of a "
-                                               "bdi match trace") from None
-
-
-def find_cycle(path: Path, agent: str, cycle: int) -> tuple[dict[str, Any], dict[str, Any]]:
-    header: dict[str, Any] | None = None
-    last = 0
-    for record in trace_lines(path):
-        if header is None:
-            if record.get("trace") != "bdi match":
-                raise BdiError.single("trace", f"{path}: not a bdi match trace (no header)")
-            header = record
-            if agent not in header["agents"]:
-                known = ", ".join(header["agents"])
-                raise BdiError.single("trace", f"{path}: no agent {agent} (agents: {known})")
-            continue
-        if record.get("agent") == agent:
-            last = record["cycle"]
-            if last == cycle:
-                return header, record
-    raise BdiError.single("trace", f"{path}: agent {agent} has no cycle {cycle} (its cycles "
-                                   f"are 1 to {last})")
 
 
 # --------------------------------------------------------------------------- prefixes
@@ -157,15 +123,8 @@ def explain_cycle(agent: CompiledAgent, percept: Sequence[Symbol],
         rules, lits = _prefix_rules(r.kind, r.index, r.node.body, loc, leading)
         extra += rules
         facts[(r.kind, r.index)] = RuleFacts(lits, set(), {len(x.body) for x in rules})
-    control = clingo.Control(logger=lambda code, msg: None)
-    with ast.ProgramBuilder(control) as builder:
-        for stmt in [*agent.statements, *extra]:
-            builder.add(stmt)
-    for path in (paths.ENGINE_ENTRY, paths.selection_file("aggregate")):
-        control.load(str(path))
     text = "".join(f"{a}." for a in percept) + (f"running({running})." if running else "")
-    control.add("base", [], text + "_report_inadmissible.")
-    control.ground([("base", [])])
+    control, _ = ground(agent, extra=extra, facts=text + "_report_inadmissible.")
     atoms: list[Symbol] = []
     control.solve(on_model=lambda m: atoms.extend(m.symbols(atoms=True)))
     by_name: dict[str, list[Symbol]] = {}
@@ -188,11 +147,11 @@ def explain_text(agent: CompiledAgent, record: dict[str, Any]) -> str:
     running = clingo.parse_term(was) if was else None
     result = explain_cycle(agent, percept, running)
     atoms, facts = result["atoms"], result["facts"]
-    justified = {str(a.arguments[0]): a.arguments[1].number for a in atoms.get("_justified", [])}
-    fired_desires: dict[int, list[str]] = {}
+    justified: dict[Symbol, int] = {a.arguments[0]: a.arguments[1].number
+                                    for a in atoms.get("_justified", [])}
+    fired_desires: dict[int, list[Symbol]] = {}
     for a in atoms.get("_desire_rule", []):
-        fired_desires.setdefault(a.arguments[0].number, []).append(
-            f"{a.arguments[1]}:{a.arguments[2]}")
+        fired_desires.setdefault(a.arguments[0].number, []).append(a.arguments[1])
     applicable: dict[int, list[tuple[Symbol, Any]]] = {}
     for a in atoms.get("_applicable", []):
         applicable.setdefault(a.arguments[0].number, []).append((a.arguments[1],
@@ -215,16 +174,17 @@ def explain_text(agent: CompiledAgent, record: dict[str, Any]) -> str:
         lines.append(f"    {_rule_text(win)}")
         if not win.reactive and win.goal is not None:
             goal = next((d for d in justified if _matches(win, d)), None)
-            lines.append(f"  for the desire {goal}, justified with importance "
-                         f"{justified.get(goal or '', '?')} by:")
+            importance = "?" if goal is None else justified[goal]
+            lines.append(f"  for the desire {goal}, justified with importance {importance} by:")
             for d in program.desires:
-                if any(f.startswith(f"{goal}:") for f in fired_desires.get(d.index, [])):
+                if goal in fired_desires.get(d.index, []):
                     lines.append(f"    {d.location}  {_rule_text(d)}")
     else:
         lines.append("Nothing was selected: no reactive rule and no intention rule applied "
                      "(the running plan stays as it was).")
     lines.append("")
-    lines.append("Desires: " + (", ".join(f"{d} {i}" for d, i in sorted(justified.items()))
+    lines.append("Desires: " + (", ".join(f"{d} {i}" for d, i in
+                                          sorted(justified.items(), key=lambda di: str(di[0])))
                                 or "none justified"))
     for d in program.desires:
         if d.index not in fired_desires:
@@ -240,14 +200,13 @@ def explain_text(agent: CompiledAgent, record: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def _matches(rule: IntentionRule, desire: str) -> bool:
-    goal = str(rule.goal)
-    return desire == goal or (desire.split("(")[0] == goal.split("(")[0])
+def _matches(rule: IntentionRule, desire: Symbol) -> bool:
+    return rule.goal is not None and desire.name == rule.desire_name
 
 
 def _rule_verdict(r: IntentionRule, win: IntentionRule | None, top: int | None,
                   selected: list[Symbol], applicable: dict[int, list[tuple[Symbol, Any]]],
-                  reactions: dict[int, list[Symbol]], justified: dict[str, int],
+                  reactions: dict[int, list[Symbol]], justified: dict[Symbol, int],
                   facts: dict[tuple[str, int], RuleFacts], running: Symbol | None) -> str:
     where = f"{r.location} {r.kind} {r.plan}"
     proposals = ([(p, None) for p in reactions.get(r.index, [])] if r.reactive
@@ -274,10 +233,8 @@ def _rule_verdict(r: IntentionRule, win: IntentionRule | None, top: int | None,
         if fail and "running(" in fail:
             return (f"- {where}: not applicable: the running-plan precondition "
                     f"running({r.running}) does not hold (running plan: {running or 'none'})")
-    if r.goal is not None:
-        goal_name = str(r.goal).split("(")[0]
-        if not any(d.split("(")[0] == goal_name for d in justified):
-            return f"- {where}: not applicable: its desire {r.goal} is not justified"
+    if r.goal is not None and not any(d.name == r.desire_name for d in justified):
+        return f"- {where}: not applicable: its desire {r.goal} is not justified"
     fail = facts[(r.kind, r.index)].failing()
     if fail:
         return f"- {where}: not applicable: {fail} fails"
@@ -290,6 +247,3 @@ def explain_trace(path: Path, agent: str, cycle: int) -> str:
     files = header["agents"][agent]
     compiled = compile_agent(files)
     return explain_text(compiled, record)
-
-
-__all__ = ["RUNNING", "AgentProgram", "body_atoms", "explain_trace"]

@@ -14,7 +14,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from .errors import BdiError, Location
+from ..errors import BdiError, Location
 
 
 @dataclass(frozen=True)

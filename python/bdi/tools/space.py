@@ -16,8 +16,8 @@ from typing import Any
 import clingo
 from clingo import ast
 
-from .errors import BdiError, error
-from .language import AgentProgram
+from ..errors import BdiError, error
+from ..language import AgentProgram
 
 
 def choice_over(decl: ast.AST) -> ast.AST:

@@ -17,14 +17,14 @@ from pathlib import Path
 
 import clingo
 
-from . import paths
-from .compiler import CompiledAgent
-from .engine import Applicable, Deliberation, Justified, Reaction, Selected
-from .errors import BdiError
-from .language import INTERNAL_PREFIX, RUNNING
-from .prolog import predicate, quote, symbol_atom, symbol_term, translate
+from ... import paths
+from ...compiler import CompiledAgent
+from ...engine import Applicable, Deliberation, Justified, Reaction, Selected
+from ...errors import BdiError
+from ...language.syntax import INTERNAL_PREFIX, RUNNING
+from .translate import predicate, quote, symbol_atom, symbol_term, translate
 
-REFERENCE_PL = paths.ROOT / "specs" / "reference.pl"
+REFERENCE_PL = paths.REFERENCE_PL
 _ANSWER = "@@ "
 
 
@@ -99,6 +99,10 @@ class PrologProcess:
         path.write_text(translate(agent))
         self.request(f"load({module}, {quote(str(path))}).")
         return ReferenceAgent(self, module, agent)
+
+    def kill(self) -> None:
+        """Stop the process at once (a request waiting for it then raises PrologError)."""
+        self._process.kill()
 
     def close(self) -> None:
         if self._process.poll() is None:

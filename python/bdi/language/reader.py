@@ -1,4 +1,4 @@
-"""The rule language: an agent's ``.lp`` files read with clingo's parser and sorted by role.
+"""Reading an agent: its ``.lp`` files parsed with clingo's parser and sorted by role.
 
 An agent (specs/language.md) is plain clingo syntax. Each statement plays one role of the paper:
 
@@ -18,251 +18,59 @@ the compiler refuses a rule base with any error.
 from __future__ import annotations
 
 import os
-from collections.abc import Iterator, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import clingo
 from clingo import ast
 
-from .errors import (
-    BdiError,
-    Diagnostic,
-    Location,
-    display_path,
-    error,
-    parse_clingo_message,
-    warning,
+from ..errors import BdiError, Diagnostic, Location, Severity, error, parse_clingo_message, warning
+from .rules import (
+    AgentProgram,
+    BeliefRule,
+    Constraint,
+    DesireRule,
+    IntentionRule,
+    SensedDeclaration,
 )
 from .sources import check_sources
-
-Signature = tuple[str, int]
-
-#: Predicates of the agent language with a fixed meaning (reserved by name, any arity).
-DESIRE, INTENTION, REACTION, RUNNING = "desire", "intention", "reaction", "running"
-RESERVED = (DESIRE, INTENTION, REACTION, RUNNING)
-#: Names the compiled encoding uses; user programs may not start a predicate with it.
-INTERNAL_PREFIX = "_"
-
-
-def location_of(node: ast.AST) -> Location:
-    begin = node.location.begin
-    return Location(display_path(begin.filename), begin.line, begin.column)
-
-
-# --------------------------------------------------------------------------- rule records
-
-
-@dataclass(frozen=True)
-class SensedDeclaration:
-    """``#external p(X) : cond.``: p is sensed; its atoms are false unless perceived."""
-
-    node: ast.AST
-    signatures: tuple[Signature, ...]
-    location: Location
-
-
-@dataclass(frozen=True)
-class BeliefRule:
-    """A strict fact (empty body) or an inference rule of the belief base."""
-
-    node: ast.AST
-    heads: tuple[Signature, ...]
-    location: Location
-
-    @property
-    def strict(self) -> bool:
-        return len(self.node.body) == 0
-
-
-@dataclass(frozen=True)
-class Constraint:
-    """``:- body.``: percepts under which body holds are not admissible."""
-
-    index: int  # 1-based, in rule order
-    node: ast.AST
-    location: Location
-
-
-@dataclass(frozen=True)
-class DesireRule:
-    """``desire(D, Imp) :- Just.`` -- Def. 3."""
-
-    index: int  # 1-based among desire rules, in rule order
-    node: ast.AST
-    desire: ast.AST  # the term D
-    importance: int
-    location: Location
-
-
-@dataclass(frozen=True)
-class IntentionRule:
-    """``intention(K, Plan) :- Guard.`` (Def. 5); ``reaction(Plan) :- Guard.`` when goal is None."""
-
-    index: int  # 1-based among intention and reactive rules, in rule order
-    node: ast.AST
-    goal: ast.AST | None  # the desire K; None for a reactive rule
-    plan: ast.AST
-    running: ast.AST | None  # the term C of the running-plan precondition running(C)
-    location: Location
-
-    @property
-    def reactive(self) -> bool:
-        return self.goal is None
-
-    @property
-    def kind(self) -> str:
-        return "reaction" if self.reactive else "intention"
-
-
-@dataclass
-class AgentProgram:
-    """An agent's rule base, classified by the roles of the paper, in rule order."""
-
-    files: tuple[str, ...]
-    sensed: list[SensedDeclaration] = field(default_factory=list)
-    beliefs: list[BeliefRule] = field(default_factory=list)
-    constraints: list[Constraint] = field(default_factory=list)
-    desires: list[DesireRule] = field(default_factory=list)
-    intentions: list[IntentionRule] = field(default_factory=list)
-    directives: list[ast.AST] = field(default_factory=list)  # #const, #defined
-    diagnostics: list[Diagnostic] = field(default_factory=list)
-
-    @property
-    def errors(self) -> list[Diagnostic]:
-        return [d for d in self.diagnostics if d.severity.value == "error"]
-
-    @property
-    def sensed_signatures(self) -> set[Signature]:
-        return {sig for decl in self.sensed for sig in decl.signatures}
-
-    def rule(self, index: int) -> IntentionRule:
-        return self.intentions[index - 1]
-
-    def raise_errors(self) -> None:
-        if self.errors:
-            raise BdiError(self.errors)
-
-
-# --------------------------------------------------------------------------- AST helpers
-
-
-def term_signatures(term: ast.AST) -> list[Signature] | None:
-    """Signatures of an atom's term (several for a pool); None if the term is not an atom."""
-    t = term.ast_type
-    if t == ast.ASTType.Pool:
-        sigs: list[Signature] = []
-        for alt in term.arguments:
-            sub = term_signatures(alt)
-            if sub is None:
-                return None
-            sigs.extend(sub)
-        return sigs
-    if t == ast.ASTType.Function and term.name:
-        return [(term.name, len(term.arguments))]
-    if t == ast.ASTType.SymbolicTerm and term.symbol.type == clingo.SymbolType.Function \
-            and term.symbol.name:
-        return [(term.symbol.name, len(term.symbol.arguments))]
-    return None
-
-
-def is_classical_negation(term: ast.AST) -> bool:
-    minus = ast.UnaryOperator.Minus
-    if term.ast_type == ast.ASTType.UnaryOperation and term.operator_type == minus:
-        return True
-    return term.ast_type == ast.ASTType.SymbolicTerm and (
-        term.symbol.type == clingo.SymbolType.Function and term.symbol.negative
-    )
-
-
-@dataclass(frozen=True)
-class AtomUse:
-    """An occurrence of a predicate in a rule body."""
-
-    signature: Signature
-    positive: bool  # a plain positive literal
-    nested: bool  # inside an aggregate or the condition of a conditional literal
-    node: ast.AST  # the SymbolicAtom's term
-    location: Location
-
-
-def body_atoms(body: Sequence[ast.AST]) -> Iterator[AtomUse]:
-    """Every atom occurring in a body, with its polarity and whether it is nested."""
-
-    def literal(lit: ast.AST, nested: bool) -> Iterator[AtomUse]:
-        atom = lit.atom
-        positive = lit.sign == ast.Sign.NoSign and not nested
-        if atom.ast_type == ast.ASTType.SymbolicAtom:
-            sigs = term_signatures(atom.symbol)
-            if sigs is None and is_classical_negation(atom.symbol):
-                inner = atom.symbol.argument if hasattr(atom.symbol, "argument") else None
-                sigs = [("-" + s[0], s[1]) for s in (term_signatures(inner) or [])] if inner else []
-            for sig in sigs or []:
-                yield AtomUse(sig, positive, nested, atom.symbol, location_of(lit))
-        elif atom.ast_type == ast.ASTType.BodyAggregate:
-            for elem in atom.elements:
-                for cond in elem.condition:
-                    yield from literal(cond, True)
-        elif atom.ast_type == ast.ASTType.Aggregate:
-            for elem in atom.elements:
-                yield from literal(elem.literal, True)
-                for cond in elem.condition:
-                    yield from literal(cond, True)
-
-    for item in body:
-        if item.ast_type == ast.ASTType.Literal:
-            yield from literal(item, False)
-        elif item.ast_type == ast.ASTType.ConditionalLiteral:
-            yield from literal(item.literal, True)
-            for cond in item.condition:
-                yield from literal(cond, True)
-
-
-def variables_in(node: ast.AST) -> list[str]:
-    """Names of the variables of an AST node, in order of first appearance (no duplicates)."""
-    names: list[str] = []
-
-    class _Collect(ast.Transformer):
-        def visit_Variable(self, var: ast.AST) -> ast.AST:
-            if var.name != "_" and var.name not in names:
-                names.append(var.name)
-            return var
-
-    _Collect()(node)
-    return names
-
-
-def global_variables(body: Sequence[ast.AST]) -> list[str]:
-    """Variables bound at the top level of a body (not local to an aggregate or condition)."""
-    names: list[str] = []
-    for item in body:
-        if item.ast_type != ast.ASTType.Literal:
-            continue
-        atom = item.atom
-        if atom.ast_type in (ast.ASTType.BodyAggregate, ast.ASTType.Aggregate):
-            parts = [g.term for g in (atom.left_guard, atom.right_guard) if g is not None]
-        else:
-            parts = [atom]
-        for part in parts:
-            for name in variables_in(part):
-                if name not in names:
-                    names.append(name)
-    return names
-
+from .strata import stratification
+from .syntax import (
+    DESIRE,
+    INTENTION,
+    INTERNAL_PREFIX,
+    REACTION,
+    RESERVED,
+    RUNNING,
+    AtomUse,
+    Signature,
+    body_atoms,
+    is_classical_negation,
+    location_of,
+    term_signatures,
+)
 
 # --------------------------------------------------------------------------- parsing
 
 
 @dataclass
-class _Parse:
+class ParsedFiles:
+    """The statements of some files (and their includes) in rule order, and what clingo's
+    parser said about them."""
+
     statements: list[ast.AST] = field(default_factory=list)
     diagnostics: list[Diagnostic] = field(default_factory=list)
 
+    @property
+    def errors(self) -> list[Diagnostic]:
+        return [d for d in self.diagnostics if d.severity == Severity.ERROR]
 
-def parse_files(files: Sequence[str], allow_empty: bool = False) -> _Parse:
+
+def parse_files(files: Sequence[str], allow_empty: bool = False) -> ParsedFiles:
     """Parse files (and their includes) with clingo's parser; its messages become diagnostics.
     An empty file is refused unless allowed (an empty percept is a percept)."""
     check_sources(files, allow_empty)
-    result = _Parse()
+    result = ParsedFiles()
 
     def on_message(code: clingo.MessageCode, message: str) -> None:
         msg = parse_clingo_message(message)
@@ -283,7 +91,7 @@ def parse_files(files: Sequence[str], allow_empty: bool = False) -> _Parse:
         try:
             ast.parse_files([path], statements.append, logger=on_message, message_limit=100)
         except RuntimeError:
-            if not any(d.severity.value == "error" for d in result.diagnostics):
+            if not result.errors:
                 result.diagnostics.append(error("syntax", "syntax error"))
             return result
         now: set[str] = set()
@@ -349,6 +157,10 @@ class _Classifier:
                 self.program.directives.append(stmt)
             return
         if t == ast.ASTType.Definition:
+            if stmt.name.startswith(INTERNAL_PREFIX):
+                self.misuse(f"constant names starting with '{INTERNAL_PREFIX}' are reserved for "
+                            "the compiled encoding", where)
+                return
             self.constants[stmt.name] = stmt.value
             self.program.directives.append(stmt)
             return
@@ -582,111 +394,11 @@ class _Classifier:
         return program
 
 
-def stratification(program: AgentProgram) -> list[Diagnostic]:
-    """Errors for negation through a cycle of belief predicates (the belief base not stratified).
-
-    The dependency graph has an edge from each head predicate of an inference rule to every
-    predicate of its body; an edge is negative for a ``not`` literal or any atom inside an
-    aggregate or a condition (conservatively: those are not monotone). A cycle through a
-    negative edge means the belief base may have no or several stable models.
-    """
-    edges: dict[Signature, list[tuple[Signature, bool, Location]]] = {}
-    for rule in program.beliefs:
-        for head in rule.heads:
-            for use in body_atoms(rule.node.body):
-                edges.setdefault(head, []).append((use.signature, use.positive, use.location))
-    # Tarjan's strongly connected components
-    index: dict[Signature, int] = {}
-    low: dict[Signature, int] = {}
-    stack: list[Signature] = []
-    on_stack: set[Signature] = set()
-    components: list[set[Signature]] = []
-    counter = 0
-
-    def strongconnect(v: Signature) -> None:
-        nonlocal counter
-        work = [(v, iter(edges.get(v, [])))]
-        index[v] = low[v] = counter
-        counter += 1
-        stack.append(v)
-        on_stack.add(v)
-        while work:
-            node, it = work[-1]
-            advanced = False
-            for w, _, _ in it:
-                if w not in index:
-                    index[w] = low[w] = counter
-                    counter += 1
-                    stack.append(w)
-                    on_stack.add(w)
-                    work.append((w, iter(edges.get(w, []))))
-                    advanced = True
-                    break
-                if w in on_stack:
-                    low[node] = min(low[node], index[w])
-            if advanced:
-                continue
-            work.pop()
-            if work:
-                low[work[-1][0]] = min(low[work[-1][0]], low[node])
-            if low[node] == index[node]:
-                comp: set[Signature] = set()
-                while True:
-                    w = stack.pop()
-                    on_stack.discard(w)
-                    comp.add(w)
-                    if w == node:
-                        break
-                components.append(comp)
-
-    for v in list(edges):
-        if v not in index:
-            strongconnect(v)
-    found: list[Diagnostic] = []
-    for comp in components:
-        negative = sorted((where, head, target) for head in comp
-                          for target, positive, where in edges.get(head, [])
-                          if not positive and target in comp)
-        for where, head, target in negative[:1]:  # one finding per cycle, at its first `not`
-            cycle = _cycle(edges, target, head, comp)
-            path = " -> ".join(f"{n}/{a}" for n, a in [head, *cycle])
-            found.append(error(
-                "unstratified",
-                f"negation through a cycle: {path} (the negative step is "
-                f"{head[0]}/{head[1]} -> not {target[0]}/{target[1]}); the belief base "
-                "must be stratified to have exactly one stable model",
-                where,
-            ))
-    return found
-
-
-def _cycle(edges: dict[Signature, list[tuple[Signature, bool, Location]]], start: Signature,
-           goal: Signature, comp: set[Signature]) -> list[Signature]:
-    """A shortest path start -> ... -> goal inside one component (breadth first)."""
-    previous: dict[Signature, Signature | None] = {start: None}
-    queue = [start]
-    while queue:
-        node = queue.pop(0)
-        if node == goal:
-            break
-        for w, _, _ in edges.get(node, []):
-            if w in comp and w not in previous:
-                previous[w] = node
-                queue.append(w)
-    path: list[Signature] = []
-    step: Signature | None = goal
-    while step is not None:
-        path.append(step)
-        step = previous.get(step)
-    return list(reversed(path))
-
-
 def read_agent(files: Sequence[str], allow_scripts: bool = False) -> AgentProgram:
     """Read and classify an agent's files. Raises BdiError only when the files cannot be parsed."""
     parsed = parse_files(files)
-    syntax_errors = [d for d in parsed.diagnostics if d.severity.value == "error"]
-    if syntax_errors:
-        raise BdiError(syntax_errors)
+    if parsed.errors:
+        raise BdiError(parsed.errors)
     classifier = _Classifier(files, allow_scripts)
     classifier.program.diagnostics.extend(parsed.diagnostics)
     for stmt in parsed.statements:

@@ -25,15 +25,15 @@ from dataclasses import dataclass, field
 import clingo
 from clingo import ast
 
-from .compiler import CompiledAgent
-from .errors import BdiError, Location
-from .language import (
+from ...compiler import CompiledAgent
+from ...errors import BdiError, Location
+from ...language import AgentProgram
+from ...language.strata import DependencyGraph
+from ...language.syntax import (
     RUNNING,
-    AgentProgram,
     Signature,
     body_atoms,
     location_of,
-    stratification,
     term_signatures,
     variables_in,
 )
@@ -424,30 +424,11 @@ def _strict_facts(program: AgentProgram) -> list[str]:
     return sorted(f"{symbol_atom(a.symbol)}." for a in control.symbolic_atoms if a.is_fact)
 
 
-def _positive_cycles(program: AgentProgram) -> set[Signature]:
-    """Belief predicates on a cycle of dependencies (they are tabled)."""
-    edges: dict[Signature, set[Signature]] = {}
-    for rule in program.beliefs:
-        for head in rule.heads:
-            edges.setdefault(head, set()).update(u.signature for u in body_atoms(rule.node.body))
-    recursive: set[Signature] = set()
-    for start in edges:
-        stack, seen = list(edges.get(start, ())), set()
-        while stack:
-            node = stack.pop()
-            if node == start:
-                recursive.add(start)
-                break
-            if node not in seen:
-                seen.add(node)
-                stack.extend(edges.get(node, ()))
-    return recursive
-
-
 def translate(agent: CompiledAgent) -> str:
     """The Prolog program of an agent, to load into a module beside specs/reference.pl."""
     program = agent.program
-    errors = stratification(program)
+    graph = DependencyGraph(program)
+    errors = graph.negative_cycles()
     if errors:
         raise BdiError(errors)
     constants = {d.name: d.value for d in program.directives
@@ -470,7 +451,7 @@ def translate(agent: CompiledAgent) -> str:
     for name, arity in sorted(defined):
         out.append(f":- discontiguous {predicate(name)}/{arity}.")
     out.append(":- discontiguous '#desire_rule'/3, '#intention_rule'/3, '#reaction_rule'/2.")
-    for name, arity in sorted(_positive_cycles(program)):
+    for name, arity in sorted(graph.recursive()):
         out.append(f":- table {predicate(name)}/{arity}.")
     for name, arity in sorted(sensed):
         out.append(f"'#sensed'({predicate(name)}, {arity}).")

@@ -1,0 +1,191 @@
+"""The multi-shot deliberation engine: one clingo Control per agent, grounded once.
+
+Every cycle (section 4.4 of the paper) only assigns externals and solves:
+
+1. *update perceived elements*: the sensed atoms that changed since the last cycle, and the
+   running plan the executive layer passes in, are assigned as externals (nothing is grounded
+   again);
+2.-5. one solve: the stable model holds the applicable reactive rules, the justified desires
+   (Def. 4), the applicable intentions (Def. 6) and the selected plan;
+6. the cycle says which plan is to run next: a selected plan equal to the running one is not
+   sent again, and when nothing is selected the running plan stays as it is. The executive
+   layer's planner manager owns the running plan and passes it to the next cycle.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping, Sequence
+from types import MappingProxyType
+
+import clingo
+
+from ..compiler import CompiledAgent
+from ..errors import Diagnostic
+from ..symbols import SymbolMap
+from .budget import SolveWatchdog
+from .ground import ground, running_literals, sensed_literals
+from .percept_errors import Inadmissible, NoStableModel, UnknownAtoms, UnknownRunningPlan
+from .results import Cycle, Deliberation, EngineStats
+from .solve import ModelReader, read_model, solve
+
+Symbol = clingo.Symbol
+Literals = tuple[frozenset[int], int | None]
+
+
+class Deliberator:
+    """The deliberative layer of one agent: ground once, then solve every cycle.
+
+    ``deliberate`` runs steps 1 to 5 for a percept and a running plan; ``cycle`` runs the whole
+    cycle (step 6 included). The running plan is an argument of both: the engine keeps only
+    what clingo's externals hold.
+
+    Configuration (keyword-only): ``budget``, the seconds one solve may take (None: unbounded;
+    past it, Overrun), with the ``watchdog`` that interrupts a solve past its deadline;
+    ``reuse_unchanged``, skip the solve when the percept and the running plan are those of the
+    last cycle (the stable model is then the same).
+    """
+
+    def __init__(self, agent: CompiledAgent, *, budget: float | None = None,
+                 watchdog: SolveWatchdog | None = None, reuse_unchanged: bool = False) -> None:
+        self._agent = agent
+        self._budget = budget
+        self._watchdog = watchdog
+        self._reuse_unchanged = reuse_unchanged
+        self._control, warnings = ground(agent)
+        self._warnings = tuple(warnings)
+        self._sensed = sensed_literals(self._control, agent.program.sensed_signatures)
+        self._plans = running_literals(self._control)
+        self._sensed_map = SymbolMap(self._sensed.items())
+        self._plans_map = SymbolMap(self._plans.items())
+        # Admissibility is enforced (a violated constraint: no model) and diagnosed only then,
+        # by solving again with the violations reported (admissible.lp): cheaper every cycle.
+        self._report = clingo.Function("_report_inadmissible")
+        self._control.assign_external(self._report, False)
+        self._reader = ModelReader(self._plans)
+        self._true: frozenset[int] = frozenset()
+        self._running_literal: int | None = None
+        #: the literals of the last cycle that solved, and its deliberation (the stable model
+        #: depends on the literals alone, so it stays right whatever was assigned since)
+        self._last: tuple[Literals, Deliberation] | None = None
+        self._cycles = self._solved = self._reused = 0
+
+    # -- what it is
+    @property
+    def agent(self) -> CompiledAgent:
+        return self._agent
+
+    @property
+    def warnings(self) -> tuple[Diagnostic, ...]:
+        """clingo's warnings from grounding (undefined atoms, ...)."""
+        return self._warnings
+
+    @property
+    def sensed(self) -> Mapping[Symbol, int]:
+        """Every sensed atom and its program literal."""
+        return MappingProxyType(self._sensed)
+
+    @property
+    def plans(self) -> tuple[Symbol, ...]:
+        """Every plan instance the rules can propose (the running plan's domain), sorted."""
+        return tuple(sorted(self._plans))
+
+    @property
+    def budget(self) -> float | None:
+        return self._budget
+
+    @property
+    def stats(self) -> EngineStats:
+        return EngineStats(self._cycles, self._solved, self._reused)
+
+    def add_propagator(self, propagator: clingo.Propagator) -> None:
+        """Register a clingo propagator on this agent's solves (fault injection uses it)."""
+        self._control.register_propagator(propagator)
+
+    # -- step 1
+    def _literals(self, percept: Sequence[Symbol], running: Symbol | None) -> Literals:
+        """The program literals of a percept's atoms and of the running plan."""
+        get = self._sensed_map.get
+        found = [get(atom) for atom in percept]
+        if None in found:
+            unknown = [a for a, lit in zip(percept, found, strict=True) if lit is None]
+            raise UnknownAtoms(sorted(set(unknown)))
+        running_literal = None
+        if running is not None:
+            running_literal = self._plans_map.get(running)
+            if running_literal is None:
+                raise UnknownRunningPlan(running)
+        return frozenset(found), running_literal  # type: ignore[arg-type]
+
+    def _assign(self, literals: Literals) -> None:
+        """Assign the externals that changed: sensed atoms, then the running plan."""
+        true, running_literal = literals
+        assign = self._control.assign_external
+        for literal in self._true - true:
+            assign(literal, False)
+        for literal in true - self._true:
+            assign(literal, True)
+        self._true = true
+        if running_literal != self._running_literal:
+            if self._running_literal is not None:
+                assign(self._running_literal, False)
+            if running_literal is not None:
+                assign(running_literal, True)
+            self._running_literal = running_literal
+
+    # -- steps 2 to 5
+    def _solve(self, with_beliefs: bool = False) -> Deliberation:
+        control = self._control
+        result = solve(control, with_beliefs, self._budget, self._watchdog)
+        if result is None:  # a violated constraint: solve again, reporting which
+            control.assign_external(self._report, True)
+            try:
+                result = solve(control, with_beliefs, self._budget, self._watchdog)
+            finally:
+                control.assign_external(self._report, False)
+        if result is None:
+            raise NoStableModel("the belief base has no stable model for this percept")
+        deliberation = self._reader.read(*result)
+        if deliberation.violations:
+            raise Inadmissible(deliberation.violations, deliberation)
+        return deliberation
+
+    def deliberate(self, percept: Iterable[Symbol], running: Symbol | None,
+                   with_beliefs: bool = False) -> Deliberation:
+        """Steps 1 to 5: the reactive check, justified desires, applicable intentions and the
+        selection, for a percept and a running plan (the actual beliefs too, if asked)."""
+        self._assign(self._literals(list(percept), running))
+        return self._solve(with_beliefs)
+
+    # -- the whole cycle
+    def cycle(self, percept: Iterable[Symbol], running: Symbol | None) -> Cycle:
+        """Steps 1 to 6: deliberate, then say which plan runs next; the selected plan is sent
+        unless it is the running one."""
+        literals = self._literals(list(percept), running)
+        last = self._last
+        if self._reuse_unchanged and last is not None and last[0] == literals:
+            deliberation, solved = last[1], False
+            self._reused += 1
+        else:
+            self._assign(literals)
+            deliberation, solved = self._solve(), True
+            self._last = (literals, deliberation)
+            self._solved += 1
+        self._cycles += 1
+        selected = deliberation.selected
+        sent = selected is not None and selected.plan != running
+        after = selected.plan if selected is not None else running
+        return Cycle(self._cycles, deliberation, after, sent, solved)
+
+
+def deliberate_fresh(agent: CompiledAgent, percept: Iterable[Symbol],
+                     running: Symbol | None, with_beliefs: bool = False) -> Deliberation:
+    """Steps 2 to 5 on a Control grounded for this percept alone (the reference for multi-shot)."""
+    facts = [f"{atom}." for atom in percept]
+    if running is not None:
+        facts.append(f"running({running}).")
+    facts.append("_report_inadmissible.")
+    control, _ = ground(agent, facts="\n".join(facts))
+    result = solve(control, with_beliefs)
+    if result is None:
+        raise NoStableModel("the belief base has no stable model for this percept")
+    return read_model(*result)

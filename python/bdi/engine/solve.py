@@ -1,0 +1,114 @@
+"""One solve of a grounded agent, and reading its model (the atoms of show.lp) as a
+Deliberation."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Iterable
+from typing import Any
+
+import clingo
+
+from ..language.syntax import INTERNAL_PREFIX, RUNNING
+from .budget import Overrun, SolveWatchdog
+from .results import Applicable, Deliberation, Justified, Reaction, Selected, Violation
+
+Symbol = clingo.Symbol
+ShownAtoms = tuple[list[Symbol], tuple[Symbol, ...] | None]
+
+
+def solve(control: clingo.Control, with_beliefs: bool = False, budget: float | None = None,
+          watchdog: SolveWatchdog | None = None) -> ShownAtoms | None:
+    """The shown atoms of the (optimal) model, and its actual beliefs if asked for; None when
+    there is no model. With a budget (seconds), a solve that takes longer raises Overrun; a
+    watchdog interrupts it."""
+    found: list[ShownAtoms] = []
+
+    def on_model(model: clingo.Model) -> None:
+        beliefs = None
+        if with_beliefs:
+            beliefs = tuple(sorted(
+                sym for sym in model.symbols(atoms=True)
+                if not sym.name.startswith(INTERNAL_PREFIX) and sym.name != RUNNING
+            ))
+        found.append((list(model.symbols(shown=True)), beliefs))
+
+    if budget is None:
+        control.solve(on_model=on_model)
+    else:
+        start = time.perf_counter()
+        if watchdog is not None:
+            watchdog.arm(control, start + budget)
+        try:
+            result = control.solve(on_model=on_model)
+        finally:
+            if watchdog is not None:
+                watchdog.disarm()
+        took = time.perf_counter() - start
+        if result.interrupted or took > budget:
+            raise Overrun(took, budget)
+    return found[-1] if found else None  # with optimisation, the last model is optimal
+
+
+class ModelReader:
+    """Reads the shown atoms of a model as a Deliberation, sorted as documented (plans in
+    clingo's term order), remembering what each shown atom means: after the first cycles a
+    model is read with one look-up per shown atom, and sorted by keys computed once."""
+
+    def __init__(self, plans: Iterable[Symbol] = ()) -> None:
+        self._plan_rank = {p: i for i, p in enumerate(sorted(plans))}
+        self._cache: dict[Symbol, tuple[str, object, tuple[object, ...]]] = {}
+
+    def _rank(self, plan: Symbol) -> object:
+        rank = self._plan_rank.get(plan)
+        return (0, rank) if rank is not None else (1, plan)  # unknown plans: clingo's order
+
+    def _parse(self, sym: Symbol) -> tuple[str, object, tuple[object, ...]]:
+        name, args = sym.name, sym.arguments
+        if name == "applicable":
+            a = Applicable(args[0], args[1].number, args[2].number)
+            return name, a, (a.rule, self._rank(a.plan), a.importance)
+        if name == "justified":
+            j = Justified(args[0], args[1].number)
+            return name, j, (str(j.desire), j.importance)
+        if name == "selected":
+            imp = args[1]
+            importance = imp.number if imp.type == clingo.SymbolType.Number else None
+            return name, Selected(args[0], importance, args[2].number), ()
+        if name == "reaction":
+            r = Reaction(args[0], args[1].number)
+            return name, r, (r.rule, self._rank(r.plan))
+        if name == "inadmissible":
+            v = Violation(args[0].number, tuple(args[1].arguments))
+            return name, v, (v.constraint, v.bindings)
+        return name, None, ()
+
+    def read(self, symbols: Iterable[Symbol], beliefs: tuple[Symbol, ...] | None = None,
+             ) -> Deliberation:
+        found: dict[str, list[tuple[tuple[object, ...], object]]] = {
+            "justified": [], "applicable": [], "reaction": [], "inadmissible": []}
+        selected = None
+        cache = self._cache
+        for sym in symbols:
+            entry = cache.get(sym)
+            if entry is None:
+                entry = cache[sym] = self._parse(sym)
+            name, item, order = entry
+            if name == "selected":
+                selected = item
+            elif name in found:
+                found[name].append((order, item))
+
+        def ordered(name: str) -> tuple[Any, ...]:
+            items = found[name]
+            items.sort(key=lambda pair: pair[0])
+            return tuple(item for _, item in items)
+
+        return Deliberation(ordered("justified"), ordered("applicable"), ordered("reaction"),
+                            selected, ordered("inadmissible"), beliefs)  # type: ignore[arg-type]
+
+
+def read_model(symbols: Iterable[Symbol], beliefs: tuple[Symbol, ...] | None = None,
+               ) -> Deliberation:
+    """The Deliberation of one model's shown atoms (a one-off ModelReader)."""
+    return ModelReader().read(symbols, beliefs)

@@ -1,0 +1,265 @@
+"""Matches: two teams of agents on the simulated field, deliberating every vision frame.
+
+Each robot gets its own agent (one grounded clingo Control, solved every frame). The loop is a
+table of contents: the camera and the referee (one ``Simulation.step_frame``), restarts, every
+team's world model, every robot's cycle (sense, deliberate, act), its action sent through the
+command server. What a frame did is a ``FrameReport``, which the trace writer and the recorder
+take and nothing else.
+"""
+
+from __future__ import annotations
+
+import time
+from collections import Counter
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from soccersim import BLUE, YELLOW, Simulation
+from soccersim.config import MatchConfig, WorldConfig
+from soccersim.frame import other_team
+from soccersim.packets import VisionPacket
+from soccersim.referee import Event
+from soccersim.world import WorldState
+
+from ..compiler import CompiledAgent, compile_agent
+from ..engine import SolveWatchdog
+from ..executive.agent import RobotAgent, Step
+from ..executive.pacing import CommandPacer
+from ..executive.sensorial import SensorialConfig, TeamView
+from ..latency import summarize
+from ..symbols import SymbolText
+from .faults import Faults, StallFault
+from .summary import AgentSummary, MatchResult
+from .teams import relative, team_roles
+from .trace import TraceWriter, step_record
+
+if TYPE_CHECKING:
+    from .recording import Recorder
+
+
+@dataclass
+class MatchOptions:
+    blue: str = "paper"
+    yellow: str = "baseline"
+    seed: int = 0
+    halves: int = 2
+    half_seconds: float = 300.0
+    players: int = 4
+    realtime: bool = False
+    reuse_unchanged: bool = True  # skip the solve when percept and running plan are unchanged
+    world: WorldConfig | None = None
+    sensorial: SensorialConfig | None = None
+    faults: Faults = field(default_factory=Faults)
+    #: the time budget of one deliberation, in ms (None: one vision frame; 0: unbounded)
+    budget_ms: float | None = None
+
+
+@dataclass(frozen=True)
+class FrameReport:
+    """One frame of a match: the true world, what the camera published and the referee saw,
+    and each robot's step (in the order of ``Match.agents``), with the trace's record of each
+    when the match is traced or recorded."""
+
+    index: int
+    time: float
+    events: tuple[Event, ...]
+    steps: tuple[Step, ...]
+    agents: tuple[str, ...]
+    world: WorldState
+    packet: VisionPacket | None = None
+    records: tuple[dict[str, Any], ...] = ()
+
+
+class Match:
+    """Two teams on the simulated field. ``step`` plays one vision frame: the camera, then for
+    every robot one deliberative cycle and one plan step, its action sent through the command
+    server. Tests set a situation with ``place`` and step it; ``run`` plays to the end."""
+
+    def __init__(self, options: MatchOptions) -> None:
+        self.options = options
+        base = options.faults.world(options.world or WorldConfig())
+        self.config = base.with_(match=MatchConfig(
+            players=options.players, halves=options.halves, half_seconds=options.half_seconds,
+            stuck_seconds=base.match.stuck_seconds, stuck_distance=base.match.stuck_distance))
+        self.roles = {team: team_roles(name, options.players)
+                      for team, name in ((BLUE, options.blue), (YELLOW, options.yellow))}
+        compiled: dict[Path, CompiledAgent] = {}
+        for files in self.roles.values():
+            for path in files:
+                if path not in compiled:
+                    compiled[path] = compile_agent([relative(path)])
+        self.sim = Simulation(self.config, seed=options.seed)
+        self.views = {team: TeamView(team, self.config.field, options.players,
+                                     options.sensorial) for team in (BLUE, YELLOW)}
+        link = self.config.command
+        budget_ms = options.budget_ms
+        if budget_ms is None:
+            budget_ms = 1000.0 * self.config.frame_time
+        budget = budget_ms / 1000.0 if budget_ms > 0 else None
+        self.watchdog = SolveWatchdog() if budget is not None else None
+        self.agents = [
+            RobotAgent(team, n, compiled[path], self.views[team],
+                       pacer=CommandPacer(link.max_rate, keepalive=link.watchdog / 2),
+                       reuse_unchanged=options.reuse_unchanged, budget=budget,
+                       watchdog=self.watchdog)
+            for team in (BLUE, YELLOW) for n, path in enumerate(self.roles[team])]
+        self.names = tuple(a.name for a in self.agents)
+        #: the stall faults installed, by agent
+        self.stalls: dict[str, StallFault] = {}
+        for agent in self.agents:
+            share = options.faults.stall_share(agent.team, agent.number)
+            if share > 0:
+                rng = np.random.default_rng([options.seed, 0x57A1, agent.team == BLUE,
+                                             agent.number])
+                self.stalls[agent.name] = fault = StallFault(share, rng)
+                fault.install(agent)
+        self.events: list[Event] = list(self.sim.start_events)
+        self.justified = {a.name: Counter[str]() for a in self.agents}
+        self.selected = {a.name: Counter[str]() for a in self.agents}
+        self.intended = {a.name: Counter[str]() for a in self.agents}
+        #: what the trace and the recorder print of each symbol, remembered
+        self.text = SymbolText()
+        self.keep_records = False
+
+    def close(self) -> None:
+        if self.watchdog is not None:
+            self.watchdog.close()
+
+    def agent(self, team: str, number: int) -> RobotAgent:
+        return next(a for a in self.agents if a.team == team and a.number == number)
+
+    def place(self, team: str, number: int, x: float, y: float, theta: float) -> None:
+        self.sim.world.place_robot(team, number, x, y, theta)
+
+    def place_ball(self, x: float, y: float, vx: float = 0.0, vy: float = 0.0) -> None:
+        self.sim.world.place_ball(x, y, vx, vy)
+
+    # -- one frame
+    def step(self) -> FrameReport:
+        sim = self.sim
+        self._inject_world_faults()
+        frame = sim.step_frame()
+        self.events.extend(frame.events)
+        self._restart(frame.events, frame.time)
+        for view in self.views.values():
+            view.update(frame.packet, frame.time)
+        score = sim.score
+        steps = []
+        for agent in self.agents:
+            step = agent.step(score[agent.team], score[other_team(agent.team)])
+            steps.append(step)
+            if step.commanded:
+                sim.send(agent.team, agent.number, step.action)
+            self._count(agent, step)
+        records: tuple[dict[str, Any], ...] = ()
+        if self.keep_records:
+            records = tuple(step_record(frame.index, frame.time, a.name, a.agent.program, s,
+                                        self.text) for a, s in zip(self.agents, steps,
+                                                                   strict=True))
+        return FrameReport(frame.index, frame.time, frame.events, tuple(steps), self.names,
+                           frame.state, frame.packet, records)
+
+    def _inject_world_faults(self) -> None:
+        for team, number, at in self.options.faults.unresponsive:
+            if self.sim.time >= at:
+                self.sim.disable(team, number)
+
+    def _restart(self, events: tuple[Event, ...], now: float) -> None:
+        """At a kick-off or a stuck-ball restart the referee moved everything: every team
+        forgets what its camera saw before, every robot forgets its plan."""
+        restarts = [e.time for e in events if e.kind in ("kickoff", "stuck")]
+        if not restarts:
+            return
+        for view in self.views.values():
+            view.restart(restarts[-1])
+        for agent in self.agents:
+            agent.restart(now)
+
+    def _count(self, agent: RobotAgent, step: Step) -> None:
+        if step.cycle is None:
+            return
+        d = step.cycle.deliberation
+        for j in d.justified:
+            self.justified[agent.name][j.desire.name] += 1
+        if d.selected is not None:
+            self.selected[agent.name][d.selected.plan.name] += 1
+            rule = agent.agent.program.rule(d.selected.rule)
+            self.intended[agent.name][rule.desire_name] += 1
+
+    # -- the whole match
+    def run(self, trace: Path | None = None, recorder: Recorder | None = None) -> MatchResult:
+        """Play to the end. A recorder (bdi.match.recording) is called only when one is given."""
+        writer = TraceWriter(trace, self.trace_header()) if trace else None
+        self.keep_records = writer is not None or recorder is not None
+        sim = self.sim
+        start = time.perf_counter()
+        try:
+            while not sim.finished:
+                report = self.step()
+                if writer:
+                    for record in report.records:
+                        writer.write(record)
+                if recorder is not None:
+                    recorder.observe(report)
+                if self.options.realtime:
+                    lag = report.time - (time.perf_counter() - start)
+                    if lag > 0:
+                        time.sleep(lag)
+        finally:
+            self.close()
+            if writer:
+                writer.close()
+            if recorder is not None:
+                recorder.close()
+        return self.result(time.perf_counter() - start)
+
+    def trace_header(self) -> dict[str, Any]:
+        """The first line of a trace: what was played, and each agent's rule files."""
+        o = self.options
+        files = {a.name: list(a.agent.program.files) for a in self.agents}
+        return {"trace": "bdi match", "blue": o.blue, "yellow": o.yellow, "seed": o.seed,
+                "halves": o.halves, "half_seconds": o.half_seconds, "players": o.players,
+                "faults": o.faults.describe(), "agents": files}
+
+    def result(self, wall: float) -> MatchResult:
+        sim = self.sim
+        summaries = []
+        paths_in_order = [p for t in (BLUE, YELLOW) for p in self.roles[t]]
+        for agent, path in zip(self.agents, paths_in_order, strict=True):
+            stall = self.stalls.get(agent.name)
+            counters = {"cycles": agent.counters.cycles,
+                        "inadmissible": agent.counters.inadmissible,
+                        "overruns": agent.counters.overruns,
+                        "stalls": stall.stalled if stall is not None else 0,
+                        **agent.planner.counters.__dict__}
+            every = summarize(agent.counters.latencies_ms)
+            solved = summarize(agent.counters.solve_latencies_ms)
+            stats = agent.deliberator.stats
+            summaries.append(AgentSummary(
+                agent.name, path.stem, agent.counters.cycles, stats.solved, stats.reused,
+                every.median_ms, every.p99_ms, solved.median_ms, solved.p99_ms,
+                self.justified[agent.name], self.selected[agent.name], counters,
+                self.intended[agent.name]))
+        counters = sim.counters()
+        return MatchResult(
+            sim.score, list(self.events), summaries, sim.frame, sim.time, wall,
+            counters["commands"], counters["vision"],
+            {BLUE: self.options.blue, YELLOW: self.options.yellow},
+            self.options.faults.describe())
+
+
+def play(options: MatchOptions, trace: Path | None = None, record: Path | None = None,
+         viewer: bool = False) -> MatchResult:
+    """Play a whole match; ``record`` writes a rerun recording (and ``viewer`` streams it)."""
+    match = Match(options)
+    recorder = None
+    if record is not None:
+        from .recording import Recorder, recording_id  # rerun is loaded only to record
+
+        recorder = Recorder(record, match.config, list(match.names),
+                            recording_id(options.blue, options.yellow, options.seed),
+                            viewer=viewer, flush_frames=30 if options.realtime else 300)
+    return match.run(trace, recorder)

@@ -1,0 +1,149 @@
+"""Traces: one JSON object per cycle and agent, after a header line. The one serialisation of
+a deliberation and of a robot's step lives here, and so do the trace's writer and its reader
+(``bdi explain``); ``bdi decide`` prints the same shape for a cycle.
+
+The header names what was played (teams, seed, halves, faults) and each agent's rule files;
+each line after it holds a frame's time, the agent, its cycle count, its percept, the running
+plan it started from, the deliberation (reactive rule, justified desires, applicable
+intentions, selection), the running plan after the cycle, whether it was sent, the plan's
+status, the basic action and whether it went to the command server, and the cycle's problem
+(a refused percept, an overrun) if it had one.
+"""
+
+from __future__ import annotations
+
+import gzip
+import io
+import json
+from collections.abc import Callable, Iterator
+from pathlib import Path
+from typing import Any, BinaryIO
+
+import clingo
+
+from ..engine import Cycle, Deliberation
+from ..errors import BdiError
+from ..executive.agent import Step
+from ..language import AgentProgram
+
+Text = Callable[[clingo.Symbol], str]
+
+
+def rule_ref(program: AgentProgram, index: int) -> str:
+    """``path:line`` of an intention or reactive rule, the path as given on the command line."""
+    return program.rule(index).location.rule_ref
+
+
+def deliberation_json(program: AgentProgram, d: Deliberation, text: Text = str,
+                      ) -> dict[str, Any]:
+    """Steps 2 to 5 of one cycle (the `bdi decide` contract, specs/language.md)."""
+    reaction = d.reaction
+    selected = d.selected
+    return {
+        "reaction": None if reaction is None else {
+            "plan": text(reaction.plan), "rule": rule_ref(program, reaction.rule)},
+        "justified": [{"desire": text(j.desire), "importance": j.importance}
+                      for j in d.justified],
+        "applicable": [{"plan": text(a.plan), "importance": a.importance,
+                        "rule": rule_ref(program, a.rule)} for a in d.applicable],
+        "selected": None if selected is None else {
+            "plan": text(selected.plan), "importance": selected.importance,
+            "rule": rule_ref(program, selected.rule), "kind": selected.kind},
+    }
+
+
+def _plan(plan: clingo.Symbol | None, text: Text) -> str | None:
+    return None if plan is None else text(plan)
+
+
+def cycle_json(program: AgentProgram, cycle: Cycle, text: Text = str) -> dict[str, Any]:
+    """A whole cycle, as `bdi decide` prints it."""
+    return {
+        "cycle": cycle.number,
+        **deliberation_json(program, cycle.deliberation, text),
+        "running": _plan(cycle.running, text),
+        "sent": cycle.sent,
+    }
+
+
+_NOTHING: dict[str, Any] = {"reaction": None, "justified": [], "applicable": [], "selected": None}
+
+
+def step_record(frame: int, time: float, agent: str, program: AgentProgram, step: Step,
+                text: Text = str) -> dict[str, Any]:
+    """One line of a trace: what one frame did for one agent."""
+    cycle = step.cycle
+    record: dict[str, Any] = {
+        "frame": frame, "time": round(time, 4), "agent": agent, "cycle": step.cycle_number,
+        "percept": sorted(text(a) for a in step.percept),
+        "was_running": _plan(step.was_running, text),
+    }
+    if cycle is not None:
+        record.update(deliberation_json(program, cycle.deliberation, text))
+        record["running"] = _plan(cycle.running, text)
+        record["sent"] = cycle.sent
+    else:
+        record.update(_NOTHING)
+        record["running"] = _plan(step.running, text)
+        record["sent"] = False
+    record["status"] = step.status
+    record["action"] = str(step.action)
+    record["commanded"] = step.commanded
+    if step.problem:
+        record["problem"] = step.problem
+    return record
+
+
+class TraceWriter:
+    """Writes a trace (``.gz`` names are gzip-compressed)."""
+
+    def __init__(self, path: Path, header: dict[str, Any]) -> None:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        # closed by close(): the writer lives as long as the match
+        raw: BinaryIO = (gzip.open(path, "wb") if path.suffix == ".gz"  # type: ignore[assignment]  # noqa: SIM115
+                         else open(path, "wb"))  # noqa: SIM115
+        self.out = io.TextIOWrapper(raw, encoding="utf-8")
+        self.write(header)
+
+    def write(self, record: dict[str, Any]) -> None:
+        self.out.write(json.dumps(record, separators=(",", ":")) + "\n")
+
+    def close(self) -> None:
+        self.out.close()
+
+
+# --------------------------------------------------------------------------- reading
+
+
+def trace_lines(path: Path) -> Iterator[dict[str, Any]]:
+    if not path.is_file():
+        raise BdiError.single("read", f"cannot read {path}: no such file")
+    opener = gzip.open if path.suffix == ".gz" else open
+    with opener(path, "rt", encoding="utf-8") as f:
+        for number, line in enumerate(f, 1):
+            try:
+                yield json.loads(line)
+            except json.JSONDecodeError:
+                raise BdiError.single("trace", f"{path}:{number}: not a JSON line of a "
+                                               "bdi match trace") from None
+
+
+def find_cycle(path: Path, agent: str, cycle: int) -> tuple[dict[str, Any], dict[str, Any]]:
+    """The header of a trace and the line of one agent's cycle."""
+    header: dict[str, Any] | None = None
+    last = 0
+    for record in trace_lines(path):
+        if header is None:
+            if record.get("trace") != "bdi match":
+                raise BdiError.single("trace", f"{path}: not a bdi match trace (no header)")
+            header = record
+            if agent not in header["agents"]:
+                known = ", ".join(header["agents"])
+                raise BdiError.single("trace", f"{path}: no agent {agent} (agents: {known})")
+            continue
+        if record.get("agent") == agent:
+            last = record["cycle"]
+            if last == cycle:
+                return header, record
+    raise BdiError.single("trace", f"{path}: agent {agent} has no cycle {cycle} (its cycles "
+                                   f"are 1 to {last})")

@@ -1,0 +1,70 @@
+"""Dictionaries keyed by clingo symbols, fast on the per-cycle path.
+
+Hashing a ``clingo.Symbol`` or comparing two is a call into libclingo (about half a
+microsecond). The sensorial sub-layer builds each percept atom once and reuses the object, so
+most look-ups can be made by the object's identity instead: :class:`SymbolMap` first tries the
+object itself (an identity hit costs a tenth of a hash), then the symbol's value. It keeps a
+reference to every object it remembers by identity, so an identity is never reused while it is
+remembered, and it stops remembering new objects past ``capacity`` (memory stays bounded when
+the caller builds new objects every time).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Iterator
+from typing import Generic, TypeVar
+
+import clingo
+
+V = TypeVar("V")
+
+
+class SymbolMap(Generic[V]):
+    """A fixed map from symbols to values, with a fast path for symbol objects seen before."""
+
+    def __init__(self, items: Iterable[tuple[clingo.Symbol, V]], capacity: int = 1 << 16,
+                 ) -> None:
+        self._by_value: dict[clingo.Symbol, V] = dict(items)
+        self._by_object: dict[int, tuple[clingo.Symbol, V | None]] = {}
+        self.capacity = capacity
+
+    def __len__(self) -> int:
+        return len(self._by_value)
+
+    def __iter__(self) -> Iterator[clingo.Symbol]:
+        return iter(self._by_value)
+
+    def get(self, symbol: clingo.Symbol) -> V | None:
+        entry = self._by_object.get(id(symbol))
+        if entry is not None and entry[0] is symbol:
+            return entry[1]
+        value = self._by_value.get(symbol)
+        if len(self._by_object) < self.capacity:
+            self._by_object[id(symbol)] = (symbol, value)
+        return value
+
+    def items(self) -> Iterable[tuple[clingo.Symbol, V]]:
+        return self._by_value.items()
+
+
+class SymbolText:
+    """``str(symbol)``, remembered: traces and recordings print the same few hundred symbols
+    every cycle, and printing one is a call into libclingo."""
+
+    def __init__(self, capacity: int = 1 << 16) -> None:
+        self._by_object: dict[int, tuple[clingo.Symbol, str]] = {}
+        self._by_value: dict[clingo.Symbol, str] = {}
+        self.capacity = capacity
+
+    def __call__(self, symbol: clingo.Symbol) -> str:
+        entry = self._by_object.get(id(symbol))
+        if entry is not None and entry[0] is symbol:
+            return entry[1]
+        text = self._by_value.get(symbol)
+        if text is None:
+            text = str(symbol)
+            if len(self._by_value) < self.capacity:
+                self._by_value[symbol] = text
+        if len(self._by_object) < self.capacity:
+            self._by_object[id(symbol)] = (symbol, text)
+        return text
