@@ -83,3 +83,22 @@ def test_each_meaning_is_written_once(pattern: str, home: list[str]) -> None:
     where = [str(p.relative_to(PACKAGE)) for p in modules(PACKAGE)
              if re.search(pattern, p.read_text())]
     assert where == home
+
+
+_NAMED_PATH = re.compile(r"(?<![\w/.])((?:asp|python|sim|specs|tests|docs)/[\w./-]*\w)")
+
+
+DOCUMENTS = [*sorted((paths.ROOT / "specs").glob("*.md")), paths.ROOT / "README.md"]
+
+
+@pytest.mark.parametrize("document", DOCUMENTS, ids=lambda p: p.name)
+def test_every_file_a_document_names_exists(document: Path) -> None:
+    missing = sorted({m for m in _NAMED_PATH.findall(document.read_text())
+                      if not (paths.ROOT / m).exists()})
+    assert missing == []
+
+
+@pytest.mark.parametrize("spec", sorted((paths.ROOT / "specs").glob("*.md")),
+                         ids=lambda p: p.name)
+def test_every_spec_names_what_implements_it(spec: Path) -> None:
+    assert re.search(r"python/bdi|sim/soccersim|asp/|specs/reference\.pl", spec.read_text())

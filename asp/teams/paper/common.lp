@@ -1,8 +1,9 @@
 % =============================================================================
 % The paper's team: the agent of the paper's Examples 2, 4 and 6 (see
 % asp/examples/paper.lp), grown into a team. Every role includes this file:
-% the beliefs the team shares, and the paper's desires with their importances.
-% Roles add their own desires, and the intention rules that serve them.
+% the beliefs the team shares, the paper's desires with their importances, and
+% the paper's reactive rule. Roles add their own desires, and the intention
+% rules that serve them (chase.lp and clearing.lp are shared by some).
 % =============================================================================
 #include "../../executive/sensorial.lp".
 #include "../common/field.lp".
@@ -45,3 +46,7 @@ desire(commit, 24) :- seen(ball).
 % ---- Desires (Example 4; the attack desires are the striker's) -------------------
 desire(defend, 5)  :- hasBall(X), teamMate(X).
 desire(defend, 20) :- hasBall(X), opponent(X).
+
+% ---- Reactive rule (Example 6) -------------------------------------------------
+% With the ball at its front in our penalty area, a robot clears it at once.
+reaction(clear) :- pos(myPenArea, _, me), hasBall(me).

@@ -19,7 +19,4 @@ intention(clearance, pass(t1)) :- pos(Z, _, t1), attacking(Z), not pathBlocked(t
 intention(clearance, clear).
 intention(mark(X), mark(X)).
 intention(cover, goto(myArea, myLane)).
-intention(commit, clear) :- running(clear), ballInOurHalf.
-
-% ---- Reactive rule (Example 6) -------------------------------------------------
-reaction(clear) :- pos(myPenArea, X, me), hasBall(me).
+#include "clearing.lp".

@@ -15,18 +15,14 @@ desire(attack, 10) :- hasBall(X), teamMate(X).
 desire(support, 2).
 
 % ---- Intentions (Example 6, then the team's) -----------------------------------
-intention(attack, shoot) :- hasBall(me), pos(opPenArea, Lane, me).
+intention(attack, shoot) :- hasBall(me), pos(opPenArea, _, me).
 intention(attack, pass(X)) :- hasBall(me), pathBlocked(goal), teamMate(X),
                               pos(Z, _, X), attacking(Z), not pathBlocked(X).
 intention(attack, dribbleTo(opPenArea, Lane)) :- hasBall(me), pos(_, Lane, me).
 intention(attack, goto(Zone, Lane)) :- offensiveZone(Zone, Lane).
 intention(defend, goto(Zone, Lane)) :- defensiveZone(Zone, Lane).
 intention(score, shoot).
-intention(getBall, shoot).
+#include "../chase.lp".
 intention(support, goto(opArea, center)).
-intention(commit, shoot) :- running(shoot).
-intention(commit, clear) :- running(clear), ballInOurHalf.
 intention(commit, dribbleTo(Zone, Lane)) :- running(dribbleTo(Zone, Lane)).
-
-% ---- Reactive rule (Example 6) -------------------------------------------------
-reaction(clear) :- pos(myPenArea, X, me), hasBall(me).
+#include "../clearing.lp".

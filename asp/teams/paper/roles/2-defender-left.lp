@@ -5,5 +5,4 @@
 #include "../defender.lp".
 
 desire(getBall, 22) :- not ballInOurHalf, not weHaveBall, not lost(ball).
-intention(getBall, shoot).
-intention(commit, shoot) :- running(shoot).
+#include "../chase.lp".
