@@ -20,7 +20,9 @@ STATUES = paths.ROOT / "tests" / "fixtures" / "teams" / "statues" / "roles"
 EMPTY_PERCEPT = BROKEN / "empty.lp"
 COMMANDS = ("decide", "compile", "check", "compare", "match")
 #: parse fine but break a rule of the language: `bdi check` reports them as findings
-CHECK_FINDINGS = {"reserved-wrong-arity.lp"}
+CHECK_FINDINGS = {"reserved-wrong-arity.lp", "importance-at-the-edge.lp", "wrapping-sum.lp",
+                  "wrapping-power.lp", "cyclic-const.lp", "duplicate-const.lp",
+                  "running-domain-computed.lp", "running-domain-nested.lp"}
 
 
 def argv_for(command: str, agent: Path, tmp_path: Path) -> list[str]:
@@ -56,7 +58,10 @@ def test_the_corpus_covers_the_listed_kinds() -> None:
     names = {p.stem for p in CORPUS}
     assert {"random-bytes", "truncated-rule", "unbalanced-parentheses", "unknown-directive",
             "enormous-integer", "deep-nesting", "unicode-names", "reserved-wrong-arity",
-            "empty", "includes-itself"} <= names
+            "empty", "includes-itself", "hex-literal", "wrapping-sum", "wrapping-power",
+            "importance-at-the-edge", "cyclic-const", "duplicate-const",
+            "running-domain-computed", "running-domain-nested", "include-dev-zero",
+            "include-dev-urandom"} <= names
 
 
 @pytest.mark.parametrize("command", COMMANDS)
@@ -128,3 +133,48 @@ def test_any_file_gets_an_answer(bdi, tmp_path: Path, content: str | bytes,
     if run.code == 2:
         assert "random.lp" in text or "error:" in text, text
     assert not (tmp_path / "ran").exists()  # no #script ran
+
+
+# Hostile inputs: long operator chains, huge ranges and cross products, special files. The
+# grounding limit is lowered so that a runaway rule is caught in a fraction of a second.
+OPERATORS = ["+", "-", "*", "/", "\\", "**", "&", "?", "^"]
+hostile = st.one_of(
+    st.builds(lambda op, n: f"x({op.join(['1'] * n)}).", st.sampled_from(OPERATORS),
+              st.integers(2, 30_000)),
+    st.builds(lambda n: "x(" + "-" * n + "1).", st.integers(1, 30_000)),
+    st.builds(lambda n: f"p(1..{n}).", st.integers(1, 2**31 - 1)),
+    st.builds(lambda n, k: f"a(1..{n}). q({','.join(f'X{i}' for i in range(k))}) :- "
+              + ", ".join(f"a(X{i})" for i in range(k)) + ".",
+              st.integers(1, 5_000), st.integers(1, 4)),
+    st.builds(lambda v: f"x({v}).", st.one_of(
+        st.integers(-(2**40), 2**40).map(str),
+        st.builds(lambda a, b, op: f"{a}{op}{b}", st.integers(0, 2**31 - 1),
+                  st.integers(0, 40), st.sampled_from(["+", "*", "**", "-"])),
+        st.integers(0, 2**48).map(hex))),
+    st.sampled_from(['#include "/dev/zero".', '#include "/dev/urandom".',
+                     '#include "/dev/null".', '#include "FIFO".', '#include "/proc".']),
+)
+
+
+@settings(suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(rule=hostile, command=st.sampled_from(("decide", "compile", "check")))
+def test_hostile_files_get_an_answer(bdi, tmp_path: Path, rule: str, command: str) -> None:
+    """Each hostile rule inside a small valid agent: an answer (exit 0 to 2) in seconds, and a
+    located message when it is refused; never a crash, a hang or an internal error."""
+    import os
+    import time
+
+    fifo = tmp_path / "FIFO"
+    if not fifo.exists():
+        os.mkfifo(fifo)
+    agent = tmp_path / "hostile.lp"
+    agent.write_text("#external u.\ndesire(d, 1) :- u.\nintention(d, go) :- u.\n"
+                     + rule.replace('"FIFO"', f'"{fifo}"') + "\n")
+    start = time.monotonic()
+    run = bdi(*argv_for(command, agent, tmp_path), "--ground-limit", "20000")
+    text = run.err + run.out
+    assert time.monotonic() - start < 10, rule[:80]
+    assert "Traceback" not in text and "internal error" not in text, text
+    assert run.code in (0, 1, 2), text
+    if run.code == 2:
+        assert "hostile.lp:" in text, text

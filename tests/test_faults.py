@@ -9,11 +9,11 @@ import clingo
 import numpy as np
 import pytest
 
-from bdi.engine import Overrun, SolveWatchdog
+from bdi.engine import SolveWatchdog
 from bdi.errors import BdiError
 from bdi.match import Match, MatchOptions, fault_counters, play
 from bdi.match.faults import Faults, StallFault
-from bdi.soak import SoakConfig, report, run
+from bdi.soak import SoakConfig, cpu_burners, report, run
 from soccersim import BLUE, YELLOW
 
 
@@ -116,21 +116,30 @@ def test_the_watchdog_interrupts_a_runaway_solve() -> None:
     control.ground([("base", [])])
     watchdog = SolveWatchdog()
     start = time.perf_counter()
-    with pytest.raises(Overrun):
-        solve(control, budget=0.05, watchdog=watchdog)
+    _, result = solve(control, deadline=start + 0.05, watchdog=watchdog)
+    assert result.interrupted
     assert time.perf_counter() - start < 1.0 and watchdog.interrupts == 1
     watchdog.close()
 
 
-def test_same_seed_same_trace_with_faults(tmp_path: Path) -> None:
-    faults = Faults.parse("drop=0.3,miss=0.1,noise=3,delay=1,loss=0.1,stall=yellow/2:0.1,"
-                          "unresponsive=blue/3@1")
-    traces = []
-    for i in range(2):
-        path = tmp_path / f"t{i}.jsonl"
-        play(MatchOptions(seed=5, halves=1, half_seconds=3.0, faults=faults), trace=path)
-        traces.append(path.read_bytes())
-    assert traces[0] == traces[1]
+@pytest.mark.parametrize("spec", ["", "drop=0.3,miss=0.1,noise=3,delay=1,loss=0.1,"
+                                  "stall=yellow/2:0.1,unresponsive=blue/3@1"],
+                         ids=["no faults", "faults"])
+def test_same_seed_same_trace_idle_and_loaded(tmp_path: Path, spec: str) -> None:
+    """A simulated match is an experiment: played on an idle machine and with two processes
+    burning both cores beside it, seed 0 gives the same trace, byte for byte (the .gz files
+    themselves), stalls included (the default budget counts clasp's conflicts)."""
+
+    def trace(name: str) -> bytes:
+        path = tmp_path / f"{name}.jsonl.gz"
+        play(MatchOptions(seed=0, halves=1, half_seconds=4.0, faults=Faults.parse(spec)),
+             trace=path)
+        return path.read_bytes()
+
+    idle = trace("idle")
+    with cpu_burners(2):
+        loaded = trace("loaded")
+    assert idle == loaded
 
 
 def test_a_tiny_soak_runs_and_reports() -> None:

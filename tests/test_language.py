@@ -54,3 +54,28 @@ def test_a_diamond_of_includes_is_read_once(write) -> None:
     assert program.errors == []
     assert sorted(h for rule in program.beliefs for h in rule.heads) == [
         ("p", 0), ("q", 0), ("r", 0)]
+
+
+def test_a_const_set_by_a_role_reaches_the_shared_file() -> None:
+    """Each defender sets myLane in its role file; the shared defender.lp proposes
+    goto(myArea, myLane): the left defender's plans name its lane, never the constant."""
+    from bdi import paths
+    from bdi.compiler import compile_agent
+    from bdi.engine import Deliberator
+
+    for role, lane in (("2-defender-left", "left"), ("3-defender-right", "right")):
+        agent = compile_agent([str(paths.TEAMS_DIR / "paper" / "roles" / f"{role}.lp")])
+        plans = {str(p) for p in Deliberator(agent).plans}
+        assert f"goto(myArea,{lane})" in plans and "goto(myArea,myLane)" not in plans, plans
+
+
+def test_consts_are_read_before_the_rules(write) -> None:
+    """A #const may be defined after the rule that uses it, and by arithmetic; one defined twice
+    or in a cycle is an error at its definition."""
+    program = read_agent([write("#external u.\ndesire(d, high) :- u.\nintention(d, go) :- u.\n"
+                                "#const high = 2 + 3.\n")])
+    assert program.errors == [] and [d.importance for d in program.desires] == [5]
+    twice = read_agent([write("#const a = 1.\n#const a = 2.\n#external u.\n", "twice.lp")])
+    assert [(e.code, e.location.line) for e in twice.errors if e.location] == [("const", 2)]
+    cycle = read_agent([write("#const a = b.\n#const b = a.\n#external u.\n", "cycle.lp")])
+    assert [e.code for e in cycle.errors] == ["const"]

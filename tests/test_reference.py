@@ -67,7 +67,7 @@ remainder(X \\ Y) :- v(X), v(Y).
 power(X ** Y) :- v(X), v(Y).
 bits(X & Y, X ? Y, X ^ Y, ~X) :- v(X), v(Y).
 absolute(|X - 10|) :- v(X).
-wrap(2147483647 + X) :- v(X).
+wrap(2147483646 + X) :- v(X).  % wraps for X > 0: the grounder computes it
 sign(-X) :- v(X).
 between(X) :- v(Y), X = Y..2.
 ordered(X, Y) :- v(X), v(Y), X < Y.

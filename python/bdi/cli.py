@@ -4,27 +4,40 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import sys
 import tempfile
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
-import clingo
-
 from . import paths
-from .compiler import DEFAULT_SELECTION, Selection, compile_agent
+from .compiler import (
+    DEFAULT_GROUND_LIMIT,
+    DEFAULT_SELECTION,
+    CompiledAgent,
+    Selection,
+    compile_agent,
+)
 from .engine import Deliberator, PerceptError
-from .errors import BdiError, Severity
+from .errors import BdiError, Location, Severity
+from .language.syntax import parse_term
 from .match import Faults, MatchOptions, play, summary_text
+from .match.loop import DEFAULT_CONFLICTS
 from .match.trace import cycle_json
 from .tools.check import check_agent
 from .tools.check import json_report as check_json
 from .tools.check import text_report as check_text
 from .tools.explain import explain_trace
 from .tools.percepts import explain_percept_error, read_percepts
-from .tools.reference.compare import Comparator, compare_generated, json_report, text_report
-from .tools.reference.process import PrologError, PrologProcess
+from .tools.reference.compare import (
+    Comparator,
+    Comparison,
+    compare_generated,
+    json_report,
+    text_report,
+)
+from .tools.reference.process import PrologError, PrologProcess, ReferenceTimeout
 
 EXIT_OK, EXIT_FINDINGS, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
 
@@ -38,6 +51,55 @@ class _Parser(argparse.ArgumentParser):
         raise SystemExit(EXIT_BAD_INPUT)
 
 
+def integer(low: int, high: int) -> Callable[[str], int]:
+    """An argparse type: an integer from ``low`` to ``high``, refused with the range."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(
+                f"'{text}' is not an integer (accepted: {low} to {high:,})") from None
+        if not low <= value <= high:
+            raise argparse.ArgumentTypeError(
+                f"{value} is out of range (accepted: {low} to {high:,})")
+        return value
+
+    return parse
+
+
+def number(low: float, high: float, low_open: bool = False) -> Callable[[str], float]:
+    """An argparse type: a finite number from ``low`` (excluded if ``low_open``) to ``high``."""
+    accepted = f"{'more than ' if low_open else ''}{low:g} to {high:g}"
+
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(
+                f"'{text}' is not a number (accepted: {accepted})") from None
+        if not math.isfinite(value) or value < low or value > high or (low_open and value == low):
+            raise argparse.ArgumentTypeError(f"{text} is out of range (accepted: {accepted})")
+        return value
+
+    return parse
+
+
+SEED = integer(0, 2**32 - 1)
+GROUND_LIMIT = integer(0, 10**9)
+
+
+def _add_ground_limit(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--ground-limit", type=GROUND_LIMIT, default=DEFAULT_GROUND_LIMIT,
+                   metavar="N", help="the most ground rules grounding an agent may give; past "
+                   f"it, the rule that ran away is named (default: {DEFAULT_GROUND_LIMIT:,}; "
+                   "0: unbounded)")
+
+
+def _ground_limit(args: argparse.Namespace) -> int | None:
+    return int(args.ground_limit) or None
+
+
 def _add_agent_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("agent", nargs="+", metavar="AGENT.lp", help="the agent's files, in rule order")
     p.add_argument("--selection", choices=[s.value for s in Selection],
@@ -45,17 +107,16 @@ def _add_agent_arguments(p: argparse.ArgumentParser) -> None:
                    help=f"selection encoding (default: {DEFAULT_SELECTION.value})")
     p.add_argument("--allow-scripts", action="store_true",
                    help="let #script blocks in the agent's files run (refused by default)")
+    _add_ground_limit(p)
 
 
-def parse_term(text: str, what: str) -> clingo.Symbol:
-    try:
-        return clingo.parse_term(text)
-    except RuntimeError:
-        raise BdiError.single("syntax", f"{what}: '{text}' is not a clingo term") from None
+def _compile(args: argparse.Namespace) -> CompiledAgent:
+    return compile_agent(args.agent, Selection(args.selection), args.allow_scripts,
+                         _ground_limit(args))
 
 
 def cmd_decide(args: argparse.Namespace) -> int:
-    agent = compile_agent(args.agent, Selection(args.selection), args.allow_scripts)
+    agent = _compile(args)
     percepts = read_percepts(args.percept)
     deliberator = Deliberator(agent)
     _print_warnings(deliberator.warnings)
@@ -74,7 +135,7 @@ def cmd_decide(args: argparse.Namespace) -> int:
 
 
 def cmd_compile(args: argparse.Namespace) -> int:
-    agent = compile_agent(args.agent, Selection(args.selection), args.allow_scripts)
+    agent = _compile(args)
     text = agent.to_text()
     if args.output:
         try:
@@ -94,14 +155,31 @@ def cmd_compare(args: argparse.Namespace) -> int:
         raise BdiError.single("usage", "--exhaustive enumerates percepts itself: it takes "
                               "neither --percepts nor --generated")
     beliefs = not args.no_beliefs
-    with PrologProcess(Path(args.reference)) as process:
+    try:
+        result, label = _compare(args, beliefs)
+    except ReferenceTimeout as exc:
+        what = (" ".join(args.agent) if args.agent else "a generated agent")
+        first = args.agent[0] if args.agent else None
+        raise BdiError.single(
+            "reference-timeout", f"the reference did not answer within {exc.seconds:g} s "
+            f"(--timeout) on {what}: its Prolog translation does not terminate on a cycle, "
+            "or swipl hangs", Location(first, 1, 1) if first else None) from None
+    if args.format == "json":
+        print(json.dumps(json_report(result)))
+    else:
+        print(text_report(result, label))
+    return EXIT_FINDINGS if result.disagreements else EXIT_OK
+
+
+def _compare(args: argparse.Namespace, beliefs: bool) -> tuple[Comparison, str]:
+    with PrologProcess(Path(args.reference), timeout=args.timeout) as process:
         if args.generated is not None:
             with tempfile.TemporaryDirectory(prefix="bdi-generated-") as folder:
                 result = compare_generated(process, args.generated, args.cycles, args.seed,
                                            Path(folder), beliefs)
             label = f"generated agents (seeds {args.seed}..{args.seed + args.generated - 1})"
         else:
-            agent = compile_agent(args.agent, Selection(args.selection), args.allow_scripts)
+            agent = _compile(args)
             comparator = Comparator(agent, process, beliefs)
             if args.exhaustive:
                 result = comparator.exhaustive(args.limit)
@@ -116,15 +194,12 @@ def cmd_compare(args: argparse.Namespace) -> int:
             else:
                 result = comparator.sampled(args.cycles, args.seed)
             label = " ".join(args.agent)
-    if args.format == "json":
-        print(json.dumps(json_report(result)))
-    else:
-        print(text_report(result, label))
-    return EXIT_FINDINGS if result.disagreements else EXIT_OK
+    return result, label
 
 
 def cmd_check(args: argparse.Namespace) -> int:
-    findings = check_agent(args.agent, Path(args.plans), args.allow_scripts)
+    findings = check_agent(args.agent, Path(args.plans), args.allow_scripts,
+                           _ground_limit(args))
     if args.format == "json":
         print(json.dumps(check_json(findings)))
     else:
@@ -134,12 +209,16 @@ def cmd_check(args: argparse.Namespace) -> int:
 
 
 def cmd_match(args: argparse.Namespace) -> int:
+    if args.budget_ms is not None and args.budget_conflicts is not None:
+        raise BdiError.single("usage", "give one budget: --budget-ms (wall clock) or "
+                                       "--budget-conflicts (deterministic)")
     options = MatchOptions(blue=args.blue, yellow=args.yellow, seed=args.seed,
                            halves=args.halves, half_seconds=args.half_seconds,
                            players=args.players, realtime=args.realtime,
                            reuse_unchanged=not args.no_reuse,
                            faults=Faults.parse(args.faults or "", args.players),
-                           budget_ms=args.budget_ms)
+                           budget_ms=args.budget_ms, budget_conflicts=args.budget_conflicts,
+                           ground_limit=_ground_limit(args))
     trace = Path(args.trace) if args.trace else None
     record = Path(args.record) if args.record else None
     if args.out:
@@ -200,6 +279,7 @@ def build_parser() -> argparse.ArgumentParser:
                         "(default: asp/executive/plans.lp)")
     p.add_argument("--allow-scripts", action="store_true",
                    help="let #script blocks in the agent's files run (refused by default)")
+    _add_ground_limit(p)
     p.set_defaults(run=cmd_check)
 
     p = sub.add_parser("match", help="play a match between two teams on the simulated field")
@@ -207,9 +287,11 @@ def build_parser() -> argparse.ArgumentParser:
                    help="a team folder, or the name of one under asp/teams (default: paper)")
     p.add_argument("--yellow", default="baseline", metavar="TEAM",
                    help="the other team (default: baseline)")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--halves", type=int, default=2)
-    p.add_argument("--half-seconds", type=float, default=300.0, metavar="T")
+    p.add_argument("--seed", type=SEED, default=0, help="the match's seed (default: 0)")
+    p.add_argument("--halves", type=integer(1, 10), default=2,
+                   help="halves to play (default: 2; 1 to 10)")
+    p.add_argument("--half-seconds", type=number(0.0, 86_400.0, low_open=True), default=300.0,
+                   metavar="T", help="simulated seconds per half (default: 300)")
     p.add_argument("--players", type=int, default=4, choices=[3, 4],
                    help="robots a side, the goalkeeper included")
     p.add_argument("--realtime", action="store_true", help="pace the match to the wall clock")
@@ -226,29 +308,36 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--faults", metavar="SPEC",
                    help="inject faults, e.g. drop=0.3,miss=0.1,noise=4,delay=2,loss=0.1,"
                         "unresponsive=blue/2@30,stall=yellow/1:0.05 (see bdi.match.faults)")
-    p.add_argument("--budget-ms", type=float, metavar="MS",
-                   help="time budget of one deliberation; past it the running plan is kept "
-                        "(default: one vision frame; 0: unbounded)")
+    p.add_argument("--budget-conflicts", type=integer(0, 10**9), metavar="N",
+                   help="the budget of one deliberation in clasp conflicts, deterministic; past "
+                        f"it the running plan is kept (default in a simulated match: "
+                        f"{DEFAULT_CONFLICTS:,}; 0: unbounded)")
+    p.add_argument("--budget-ms", type=number(0.0, 60_000.0), metavar="MS",
+                   help="a wall-clock budget of one deliberation cycle instead (default with "
+                        "--realtime: one vision frame; 0: unbounded); how busy the machine is "
+                        "then decides which cycles overrun")
+    _add_ground_limit(p)
     p.set_defaults(run=cmd_match)
 
     p = sub.add_parser("explain", help="why a robot selected what it did, at one cycle of a trace")
     p.add_argument("trace", metavar="TRACE.jsonl", help="a trace written by bdi match")
     p.add_argument("--agent", required=True, metavar="ID", help="blue/0 ... yellow/3")
-    p.add_argument("--cycle", required=True, type=int, metavar="N")
+    p.add_argument("--cycle", required=True, type=integer(1, 10**9), metavar="N")
     p.set_defaults(run=cmd_explain)
 
     p = sub.add_parser("compare", help="run the ASP engine and the Prolog reference side by side")
     p.add_argument("agent", nargs="*", metavar="AGENT.lp", help="the agent's files, in rule order")
-    p.add_argument("--cycles", type=int, default=1000, metavar="N",
+    p.add_argument("--cycles", type=integer(1, 10**7), default=1000, metavar="N",
                    help="sampled cycles (per program with --generated; default 1000)")
-    p.add_argument("--seed", type=int, default=0, help="seed of the percept sampling")
+    p.add_argument("--seed", type=integer(0, 2**31 - 1), default=0,
+                   help="seed of the percept sampling (default: 0)")
     p.add_argument("--percepts", nargs="+", metavar="FILE",
                    help="percept files as consecutive cycles, instead of sampling")
     p.add_argument("--exhaustive", action="store_true",
                    help="every admissible percept under every running plan")
-    p.add_argument("--limit", type=int, default=100_000, metavar="N",
+    p.add_argument("--limit", type=integer(1, 10**9), default=100_000, metavar="N",
                    help="most cycles --exhaustive may run (default 100000)")
-    p.add_argument("--generated", type=int, metavar="N",
+    p.add_argument("--generated", type=integer(1, 10**6), metavar="N",
                    help="compare N random stratified agents instead of given files")
     p.add_argument("--format", choices=["text", "json"], default="text")
     p.add_argument("--no-beliefs", action="store_true",
@@ -258,6 +347,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--reference", default=str(paths.REFERENCE_PL), metavar="FILE.pl",
                    help="the Prolog reference semantics (default: specs/reference.pl)")
     p.add_argument("--allow-scripts", action="store_true", help=argparse.SUPPRESS)
+    p.add_argument("--timeout", type=number(0.0, 3600.0, low_open=True), default=5.0,
+                   metavar="S", help="seconds the reference may take to answer one request "
+                   "(default: 5)")
+    _add_ground_limit(p)
     p.set_defaults(run=cmd_compare)
     return parser
 

@@ -40,6 +40,11 @@ class Selection(StrEnum):
 
 DEFAULT_SELECTION = Selection.AGGREGATE
 
+#: The most ground rules grounding an agent may produce (engine/ground.py). Every shipped agent
+#: needs about 2,000, a synthetic agent of 1,000 rules about 60,000 (`make bench`);
+#: `--ground-limit` changes it.
+DEFAULT_GROUND_LIMIT = 200_000
+
 
 def _function(loc: ast.Location, name: str, args: Sequence[ast.AST]) -> ast.AST:
     return ast.Function(loc, name, list(args), 0)
@@ -128,6 +133,8 @@ class CompiledAgent:
     program: AgentProgram
     statements: list[ast.AST]
     selection: Selection = DEFAULT_SELECTION
+    #: the most ground rules grounding it may produce (None: unbounded)
+    ground_limit: int | None = DEFAULT_GROUND_LIMIT
 
     def load(self, control: clingo.Control, extra: Iterable[ast.AST] = (),
              extra_files: Iterable[Path] = ()) -> None:
@@ -177,13 +184,15 @@ class CompiledAgent:
 
 
 def compile_program(program: AgentProgram, selection: Selection = DEFAULT_SELECTION,
-                    ) -> CompiledAgent:
+                    ground_limit: int | None = DEFAULT_GROUND_LIMIT) -> CompiledAgent:
     """Refuse a program with errors; otherwise rewrite it."""
     program.raise_errors()
-    return CompiledAgent(program, rewrite(program), selection)
+    return CompiledAgent(program, rewrite(program), selection, ground_limit)
 
 
 def compile_agent(files: Sequence[str], selection: Selection = DEFAULT_SELECTION,
-                  allow_scripts: bool = False) -> CompiledAgent:
+                  allow_scripts: bool = False,
+                  ground_limit: int | None = DEFAULT_GROUND_LIMIT) -> CompiledAgent:
     """Read, check and compile an agent's files. Raises BdiError on bad input."""
-    return compile_program(read_agent(files, allow_scripts=allow_scripts), selection)
+    return compile_program(read_agent(files, allow_scripts=allow_scripts), selection,
+                           ground_limit)

@@ -6,8 +6,8 @@
 * **fault matches**: seeded matches, each with its own random mix of every fault (bdi.match.faults),
   two processes at a time; a match that raises or takes longer than ``--timeout`` wall seconds
   is a failure. Every match must end with a score; the fault counters are summed.
-* **determinism**: the same seed played twice gives the same trace, byte for byte, with and
-  without faults.
+* **determinism**: the same seed played twice, idle and with both cores kept busy beside it,
+  gives the same gzip trace, byte for byte, with and without faults.
 * **long match**: one match of ``--long-seconds`` simulated seconds; resident memory and the
   median deliberation latency per window of simulated time, first window against last.
 
@@ -19,14 +19,16 @@ from __future__ import annotations
 import argparse
 import json
 import statistics
+import subprocess
 import sys
 import tempfile
 import time
 import traceback
 from collections import Counter
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures import TimeoutError as FutureTimeout
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -83,21 +85,38 @@ def run_fault_matches(config: SoakConfig) -> dict[str, Any]:
             "fault_totals": dict(totals)}
 
 
+@contextmanager
+def cpu_burners(count: int) -> Iterator[None]:
+    """``count`` processes that keep a core busy each, ended (by their PID) on leaving."""
+    burners = [subprocess.Popen([sys.executable, "-c", "while True: pass"])
+               for _ in range(count)]
+    try:
+        yield
+    finally:
+        for burner in burners:
+            burner.kill()
+            burner.wait()
+
+
 def trace_bytes(seed: int, seconds: float, faults: Faults, folder: Path) -> bytes:
-    path = folder / f"trace-{seed}-{time.perf_counter_ns()}.jsonl"
+    """The gzip trace of a seeded match, as bytes."""
+    path = folder / f"trace-{seed}-{time.perf_counter_ns()}.jsonl.gz"
     play(MatchOptions(seed=seed, halves=1, half_seconds=seconds, faults=faults), trace=path)
     return path.read_bytes()
 
 
 def run_determinism(config: SoakConfig) -> list[dict[str, Any]]:
+    """Each seed played twice, once idle and once with both cores kept busy beside it: the
+    gzip traces must be the same bytes."""
     checks = []
     with tempfile.TemporaryDirectory() as tmp:
         for seed in config.determinism_seeds:
             for faults in (Faults(), Faults.mixed(seed)):
-                first = trace_bytes(seed, config.determinism_seconds, faults, Path(tmp))
-                second = trace_bytes(seed, config.determinism_seconds, faults, Path(tmp))
+                idle = trace_bytes(seed, config.determinism_seconds, faults, Path(tmp))
+                with cpu_burners(2):
+                    loaded = trace_bytes(seed, config.determinism_seconds, faults, Path(tmp))
                 checks.append({"seed": seed, "faults": faults.describe(),
-                               "bytes": len(first), "identical": first == second})
+                               "bytes": len(idle), "identical": idle == loaded})
     return checks
 
 

@@ -14,15 +14,17 @@ Every cycle (section 4.4 of the paper) only assigns externals and solves:
 
 from __future__ import annotations
 
+import time
 from collections.abc import Iterable, Mapping, Sequence
 from types import MappingProxyType
+from typing import Any
 
 import clingo
 
-from ..compiler import CompiledAgent
+from ..compiler import CompiledAgent, Selection
 from ..errors import Diagnostic
 from ..symbols import SymbolMap
-from .budget import SolveWatchdog
+from .budget import Budget, ConflictBudget, Overrun, SolveWatchdog, WallClockBudget
 from .ground import ground, running_literals, sensed_literals
 from .percept_errors import Inadmissible, NoStableModel, UnknownAtoms, UnknownRunningPlan
 from .results import Cycle, Deliberation, EngineStats
@@ -39,19 +41,27 @@ class Deliberator:
     cycle (step 6 included). The running plan is an argument of both: the engine keeps only
     what clingo's externals hold.
 
-    Configuration (keyword-only): ``budget``, the seconds one solve may take (None: unbounded;
-    past it, Overrun), with the ``watchdog`` that interrupts a solve past its deadline;
-    ``reuse_unchanged``, skip the solve when the percept and the running plan are those of the
-    last cycle (the stable model is then the same).
+    Configuration (keyword-only): ``budget``, what one cycle may cost (budget.py; None:
+    unbounded; past it, Overrun), with the ``watchdog`` that interrupts a solve past a
+    wall-clock deadline; ``reuse_unchanged``, skip the solve when the percept and the running
+    plan are those of the last cycle (the stable model is then the same). Grounding is bounded
+    by the agent's ``ground_limit``.
     """
 
-    def __init__(self, agent: CompiledAgent, *, budget: float | None = None,
-                 watchdog: SolveWatchdog | None = None, reuse_unchanged: bool = False) -> None:
+    def __init__(self, agent: CompiledAgent, *, budget: Budget | None = None,
+                 watchdog: SolveWatchdog | None = None, reuse_unchanged: bool = False,
+                 ) -> None:
         self._agent = agent
         self._budget = budget
         self._watchdog = watchdog
         self._reuse_unchanged = reuse_unchanged
         self._control, warnings = ground(agent)
+        self._optimizing = agent.selection == Selection.OPTIMIZE
+        if isinstance(budget, ConflictBudget):
+            config: Any = self._control.configuration
+            config.solve.solve_limit = str(budget.conflicts)
+        #: work counted against the next solve, in the budget's unit (add_cost)
+        self._extra_cost = 0
         self._warnings = tuple(warnings)
         self._sensed = sensed_literals(self._control, agent.program.sensed_signatures)
         self._plans = running_literals(self._control)
@@ -90,7 +100,7 @@ class Deliberator:
         return tuple(sorted(self._plans))
 
     @property
-    def budget(self) -> float | None:
+    def budget(self) -> Budget | None:
         return self._budget
 
     @property
@@ -100,6 +110,11 @@ class Deliberator:
     def add_propagator(self, propagator: clingo.Propagator) -> None:
         """Register a clingo propagator on this agent's solves (fault injection uses it)."""
         self._control.register_propagator(propagator)
+
+    def add_cost(self, conflicts: int) -> None:
+        """Count ``conflicts`` against the next solve's conflict budget, as if clasp had spent
+        them (a stalled solve, injected as a fault: the seed decides when)."""
+        self._extra_cost += conflicts
 
     # -- step 1
     def _literals(self, percept: Sequence[Symbol], running: Symbol | None) -> Literals:
@@ -133,13 +148,25 @@ class Deliberator:
             self._running_literal = running_literal
 
     # -- steps 2 to 5
-    def _solve(self, with_beliefs: bool = False) -> Deliberation:
+    def _began(self) -> float | None:
+        """When a cycle begins, on the wall clock: read only under a wall-clock budget (a
+        simulated match reads no clock)."""
+        return time.perf_counter() if isinstance(self._budget, WallClockBudget) else None
+
+    def _solve(self, with_beliefs: bool, began: float | None) -> Deliberation:
+        """Solve within the budget (again with violations reported, when no model means an
+        inadmissible percept); ``began`` is when the cycle began (wall clock)."""
         control = self._control
-        result = solve(control, with_beliefs, self._budget, self._watchdog)
+        deadline = None
+        if isinstance(self._budget, WallClockBudget) and began is not None:
+            deadline = began + self._budget.seconds
+            if time.perf_counter() > deadline:  # taking the percept used up the budget
+                self._overrun(began)
+        result = self._solve_once(with_beliefs, began, deadline)
         if result is None:  # a violated constraint: solve again, reporting which
             control.assign_external(self._report, True)
             try:
-                result = solve(control, with_beliefs, self._budget, self._watchdog)
+                result = self._solve_once(with_beliefs, began, deadline)
             finally:
                 control.assign_external(self._report, False)
         if result is None:
@@ -149,27 +176,53 @@ class Deliberator:
             raise Inadmissible(deliberation.violations, deliberation)
         return deliberation
 
+    def _solve_once(self, with_beliefs: bool, began: float | None, deadline: float | None,
+                    ) -> tuple[list[Symbol], tuple[Symbol, ...] | None] | None:
+        shown, result = solve(self._control, with_beliefs, deadline, self._watchdog)
+        budget = self._budget
+        if isinstance(budget, WallClockBudget) and began is not None and deadline is not None:
+            if result.interrupted or time.perf_counter() > deadline:
+                self._overrun(began)
+        elif isinstance(budget, ConflictBudget):
+            extra, self._extra_cost = self._extra_cost, 0
+            unfinished = result.unknown or (self._optimizing and not result.exhausted)
+            if unfinished or extra >= budget.conflicts:
+                raise Overrun(budget, f"more than {budget.conflicts} conflicts")
+        return shown
+
+    def _overrun(self, began: float) -> None:
+        assert self._budget is not None
+        raise Overrun(self._budget, f"{(time.perf_counter() - began) * 1000:.1f} ms")
+
     def deliberate(self, percept: Iterable[Symbol], running: Symbol | None,
                    with_beliefs: bool = False) -> Deliberation:
         """Steps 1 to 5: the reactive check, justified desires, applicable intentions and the
         selection, for a percept and a running plan (the actual beliefs too, if asked)."""
-        self._assign(self._literals(list(percept), running))
-        return self._solve(with_beliefs)
+        began = self._began()
+        try:
+            self._assign(self._literals(list(percept), running))
+            return self._solve(with_beliefs, began)
+        finally:
+            self._extra_cost = 0
 
     # -- the whole cycle
     def cycle(self, percept: Iterable[Symbol], running: Symbol | None) -> Cycle:
         """Steps 1 to 6: deliberate, then say which plan runs next; the selected plan is sent
-        unless it is the running one."""
-        literals = self._literals(list(percept), running)
-        last = self._last
-        if self._reuse_unchanged and last is not None and last[0] == literals:
-            deliberation, solved = last[1], False
-            self._reused += 1
-        else:
-            self._assign(literals)
-            deliberation, solved = self._solve(), True
-            self._last = (literals, deliberation)
-            self._solved += 1
+        unless it is the running one. The budget covers the whole cycle."""
+        began = self._began()
+        try:
+            literals = self._literals(list(percept), running)
+            last = self._last
+            if self._reuse_unchanged and last is not None and last[0] == literals:
+                deliberation, solved = last[1], False
+                self._reused += 1
+            else:
+                self._assign(literals)
+                deliberation, solved = self._solve(False, began), True
+                self._last = (literals, deliberation)
+                self._solved += 1
+        finally:
+            self._extra_cost = 0  # what was added for this cycle is spent, solved or not
         self._cycles += 1
         selected = deliberation.selected
         sent = selected is not None and selected.plan != running
@@ -185,7 +238,7 @@ def deliberate_fresh(agent: CompiledAgent, percept: Iterable[Symbol],
         facts.append(f"running({running}).")
     facts.append("_report_inadmissible.")
     control, _ = ground(agent, facts="\n".join(facts))
-    result = solve(control, with_beliefs)
+    result, _ = solve(control, with_beliefs)
     if result is None:
         raise NoStableModel("the belief base has no stable model for this percept")
     return read_model(*result)

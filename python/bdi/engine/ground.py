@@ -1,19 +1,106 @@
-"""Grounding an agent with the encoding, once: clingo's messages at the user's locations, and
-the program literals of the sensed atoms and of the running plan."""
+"""Grounding an agent with the encoding, once: clingo's messages at the user's locations, a
+bound on the ground program's size, and the program literals of the sensed atoms and of the
+running plan.
+
+The bound counts ground rules as clingo produces them (a program observer), and stops the
+grounding past the limit: a rule whose instances run away (``p(1..100000000).``, a large cross
+product) ends in a located error instead of exhausting memory. The rule is found by grounding
+the agent's statements again one program part at a time, in the order of their dependencies,
+until the limit is passed.
+"""
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from pathlib import Path
 
 import clingo
 from clingo import ast
+from clingo.backend import Observer
 
 from ..compiler import CompiledAgent
 from ..errors import BdiError, Diagnostic, Location, error, parse_clingo_message, warning
-from ..language.syntax import RUNNING, Signature
+from ..language import AgentProgram
+from ..language.strata import strongly_connected
+from ..language.syntax import RUNNING, Signature, body_atoms, location_of
 
 Symbol = clingo.Symbol
+
+
+class GroundLimitExceeded(Exception):
+    """Grounding produced more ground rules than its limit."""
+
+
+class RuleCounter(Observer):
+    """A clingo program observer that counts ground rules and stops the grounding past
+    ``limit`` (raising from the observer aborts ``Control.ground``)."""
+
+    def __init__(self, limit: int) -> None:
+        self.limit = limit
+        self.rules = 0
+
+    def rule(self, choice: bool, head: Sequence[int], body: Sequence[int]) -> None:
+        self.rules += 1
+        if self.rules > self.limit:
+            raise GroundLimitExceeded
+
+    def weight_rule(self, choice: bool, head: Sequence[int], lower_bound: int,
+                    body: Sequence[tuple[int, int]]) -> None:
+        self.rule(choice, head, ())
+
+
+def ground_bounded(control: clingo.Control, limit: int | None,
+                   parts: Sequence[tuple[str, Sequence[Symbol]]] = (("base", ()),)) -> None:
+    """``control.ground(parts)``, stopped with GroundLimitExceeded past ``limit`` ground rules
+    (None: unbounded)."""
+    if limit is not None:
+        control.register_observer(RuleCounter(limit))
+    control.ground(list(parts))
+
+
+def runaway(program: AgentProgram, limit: int) -> BdiError:
+    """The located error for a program whose grounding passed ``limit``: its statements are
+    ground one part at a time, those a statement depends on first, and the first part that
+    passes the limit is the rule that ran away."""
+    heads: list[tuple[ast.AST, tuple[Signature, ...]]] = [
+        (d.node, d.signatures) for d in program.sensed]
+    heads += [(r.node, r.heads) for r in program.beliefs]
+    edges: dict[Signature, list[Signature]] = {}
+    for node, sigs in heads:
+        for sig in sigs:
+            edges.setdefault(sig, []).extend(u.signature for u in body_atoms(node.body))
+    rank = {sig: i for i, component in enumerate(strongly_connected(edges)) for sig in component}
+    ordered = sorted(heads, key=lambda h: min(rank.get(s, 0) for s in h[1]))
+    rest = [c.node for c in program.constraints] + [d.node for d in program.desires]
+    rest += [r.node for r in program.intentions]
+    control = clingo.Control(logger=lambda code, message: None)
+    counter = RuleCounter(limit)
+    control.register_observer(counter)
+    statements = [node for node, _ in ordered] + rest
+    with ast.ProgramBuilder(control) as builder:
+        for directive in program.directives:
+            builder.add(directive)
+        for i, node in enumerate(statements):
+            builder.add(ast.Program(node.location, f"_part{i}", []))
+            builder.add(node)
+    culprit = None
+    try:
+        control.ground([("base", [])])
+        for i, culprit in enumerate(statements):  # noqa: B007 (the culprit is the last one)
+            control.ground([(f"_part{i}", [])])
+    except GroundLimitExceeded:
+        node = culprit if culprit is not None else statements[0]
+        text = " ".join(str(node).split())
+        text = text if len(text) <= 120 else text[:117] + "..."
+        return BdiError.single(
+            "ground-limit", f"grounding this rule ran away: it gives more than {limit:,} ground "
+                            f"rules (the limit; --ground-limit raises it): `{text}`",
+            location_of(node))
+    except RuntimeError:
+        pass
+    return BdiError.single(
+        "ground-limit", f"grounding the agent gives more than {limit:,} ground rules (the "
+                        "limit; --ground-limit raises it)", Location(program.files[0], 1, 1))
 
 
 class GroundingMessages:
@@ -61,15 +148,21 @@ def ground(agent: CompiledAgent, *, extra: Iterable[ast.AST] = (), facts: str = 
     """A Control holding the agent and the encoding, grounded, and clingo's warnings.
 
     ``extra`` statements and ``facts`` (program text) are added to the agent's rules,
-    ``extra_files`` are loaded after the encoding. Bad input raises BdiError at the user's
-    location (``messages`` collects clingo's messages, for a caller that wants them all)."""
+    ``extra_files`` are loaded after the encoding; grounding stops past the agent's
+    ``ground_limit`` of ground rules.
+    Bad input raises BdiError at the user's location (``messages`` collects clingo's messages,
+    for a caller that wants them all)."""
     messages = messages or GroundingMessages()
     control = clingo.Control(list(arguments), logger=messages, message_limit=1000)
     agent.load(control, extra, extra_files)
     if facts:
         control.add("base", [], facts)
+    limit = agent.ground_limit
     try:
-        control.ground([("base", [])])
+        ground_bounded(control, limit)
+    except GroundLimitExceeded:
+        assert limit is not None
+        raise runaway(agent.program, limit) from None
     except RuntimeError:
         raise BdiError(messages.errors or [error("ground", "grounding failed")]) from None
     if messages.errors:

@@ -3,25 +3,24 @@ Deliberation."""
 
 from __future__ import annotations
 
-import time
 from collections.abc import Iterable
 from typing import Any
 
 import clingo
 
 from ..language.syntax import INTERNAL_PREFIX, RUNNING
-from .budget import Overrun, SolveWatchdog
+from .budget import SolveWatchdog
 from .results import Applicable, Deliberation, Justified, Reaction, Selected, Violation
 
 Symbol = clingo.Symbol
 ShownAtoms = tuple[list[Symbol], tuple[Symbol, ...] | None]
 
 
-def solve(control: clingo.Control, with_beliefs: bool = False, budget: float | None = None,
-          watchdog: SolveWatchdog | None = None) -> ShownAtoms | None:
-    """The shown atoms of the (optimal) model, and its actual beliefs if asked for; None when
-    there is no model. With a budget (seconds), a solve that takes longer raises Overrun; a
-    watchdog interrupts it."""
+def solve(control: clingo.Control, with_beliefs: bool = False, deadline: float | None = None,
+          watchdog: SolveWatchdog | None = None) -> tuple[ShownAtoms | None, clingo.SolveResult]:
+    """The shown atoms of the (optimal) model, and its actual beliefs if asked for (None when
+    there is no model), with clingo's result. With a ``deadline`` (``time.perf_counter()``
+    seconds), the ``watchdog`` interrupts the solve past it."""
     found: list[ShownAtoms] = []
 
     def on_model(model: clingo.Model) -> None:
@@ -33,21 +32,15 @@ def solve(control: clingo.Control, with_beliefs: bool = False, budget: float | N
             ))
         found.append((list(model.symbols(shown=True)), beliefs))
 
-    if budget is None:
-        control.solve(on_model=on_model)
-    else:
-        start = time.perf_counter()
-        if watchdog is not None:
-            watchdog.arm(control, start + budget)
+    if deadline is not None and watchdog is not None:
+        watchdog.arm(control, deadline)
         try:
             result = control.solve(on_model=on_model)
         finally:
-            if watchdog is not None:
-                watchdog.disarm()
-        took = time.perf_counter() - start
-        if result.interrupted or took > budget:
-            raise Overrun(took, budget)
-    return found[-1] if found else None  # with optimisation, the last model is optimal
+            watchdog.disarm()
+    else:
+        result = control.solve(on_model=on_model)
+    return (found[-1] if found else None), result  # with optimisation, the last is optimal
 
 
 class ModelReader:

@@ -28,6 +28,7 @@ from ..engine import (
     SolveWatchdog,
     UnknownAtoms,
 )
+from ..engine.budget import Budget
 from .pacing import CommandPacer
 from .planner import PlannerManager
 from .plans import Context
@@ -66,6 +67,7 @@ class Deliberated:
     cycle: Cycle | None
     problem: str
     latency_ms: float
+    overrun: bool = False
 
 
 class CycleHook(Protocol):
@@ -73,7 +75,7 @@ class CycleHook(Protocol):
 
     def before_deliberation(self, agent: RobotAgent) -> None: ...
 
-    def after_deliberation(self, agent: RobotAgent, cycle: Cycle | None) -> None: ...
+    def after_deliberation(self, agent: RobotAgent, deliberated: Deliberated) -> None: ...
 
 
 class RobotAgent:
@@ -81,9 +83,10 @@ class RobotAgent:
 
     def __init__(self, team: str, number: int, agent: CompiledAgent, view: TeamView, *,
                  pacer: CommandPacer, reuse_unchanged: bool = True,
-                 budget: float | None = None, watchdog: SolveWatchdog | None = None,
+                 budget: Budget | None = None, watchdog: SolveWatchdog | None = None,
                  hooks: Sequence[CycleHook] = ()) -> None:
-        """``budget``: seconds a solve may take (with the watchdog that interrupts it)."""
+        """``budget``: what one cycle may cost (the watchdog interrupts a solve past a
+        wall-clock one)."""
         self.team, self.number = team, number
         self.agent = agent
         self.deliberator = Deliberator(agent, budget=budget, watchdog=watchdog,
@@ -120,13 +123,15 @@ class RobotAgent:
             hook.before_deliberation(self)
         cycle: Cycle | None = None
         problem = ""
-        start = time.perf_counter()
+        overrun = False
+        start = time.perf_counter()  # a statistic only: nothing in the cycle depends on it
         try:
             cycle = self.deliberator.cycle(percept, running)
         except Overrun as exc:
             counters.overruns += 1
-            # the measured time stays out of the trace: a seed gives the same trace
-            problem = f"overrun: over the budget of {exc.budget * 1000:.1f} ms"
+            overrun = True
+            # what was measured stays out of the trace: a seed gives the same trace
+            problem = f"overrun: over the budget of {exc.budget}"
         except Inadmissible as exc:
             counters.inadmissible += 1
             problem = f"inadmissible percept: {exc}"
@@ -137,9 +142,10 @@ class RobotAgent:
         counters.latencies_ms.append(latency_ms)
         if cycle is not None and cycle.solved:
             counters.solve_latencies_ms.append(latency_ms)
+        deliberated = Deliberated(cycle, problem, latency_ms, overrun)
         for hook in self.hooks:
-            hook.after_deliberation(self, cycle)
-        return Deliberated(cycle, problem, latency_ms)
+            hook.after_deliberation(self, deliberated)
+        return deliberated
 
     def act(self, percept: tuple[clingo.Symbol, ...], was_running: clingo.Symbol | None,
             deliberated: Deliberated) -> Step:

@@ -25,6 +25,7 @@ import clingo
 from clingo import ast
 
 from ..errors import BdiError, Diagnostic, Location, Severity, error, parse_clingo_message, warning
+from .integers import Evaluator
 from .rules import (
     AgentProgram,
     BeliefRule,
@@ -34,7 +35,7 @@ from .rules import (
     SensedDeclaration,
 )
 from .sources import check_sources
-from .strata import stratification
+from .strata import stratification, strongly_connected
 from .syntax import (
     DESIRE,
     INTENTION,
@@ -48,6 +49,7 @@ from .syntax import (
     is_classical_negation,
     location_of,
     term_signatures,
+    variables_in,
 )
 
 # --------------------------------------------------------------------------- parsing
@@ -121,11 +123,43 @@ _UNSUPPORTED = {
 
 
 class _Classifier:
-    def __init__(self, files: Sequence[str], allow_scripts: bool) -> None:
+    def __init__(self, files: Sequence[str], allow_scripts: bool,
+                 statements: Sequence[ast.AST]) -> None:
         self.program = AgentProgram(tuple(files))
         self.allow_scripts = allow_scripts
-        self.constants: dict[str, ast.AST] = {}
         self.uses: list[tuple[str, AtomUse]] = []  # (role, use) for the name-clash check
+        self.kept_definitions: set[Location] = set()
+        self.constants = self.definitions(statements)
+        self.integers = Evaluator(self.constants)
+
+    def definitions(self, statements: Sequence[ast.AST]) -> dict[str, ast.AST]:
+        """The ``#const`` definitions, known before any rule is read (a rule may use one defined
+        after it, as clingo allows); one defined twice, or in a cycle, is an error."""
+        constants: dict[str, ast.AST] = {}
+        where: dict[str, Location] = {}
+        for stmt in statements:
+            if stmt.ast_type != ast.ASTType.Definition:
+                continue
+            if stmt.name in constants:
+                self.err("const", f"#const {stmt.name} is defined twice (first at "
+                                  f"{where[stmt.name]}); clingo refuses a redefinition",
+                         location_of(stmt))
+                continue
+            constants[stmt.name] = stmt.value
+            where[stmt.name] = location_of(stmt)
+        edges = {(name, 0): [(n, 0) for n in _names_in(value) if n in constants]
+                 for name, value in constants.items()}
+        for component in strongly_connected(edges):
+            names = sorted(n for n, _ in component)
+            if len(names) > 1 or (names[0], 0) in edges[(names[0], 0)]:
+                first = min(names, key=lambda n: where[n])
+                self.err("const", "#const definitions in a cycle: " + ", ".join(names) +
+                         " (each needs the value of another)", where[first])
+                for name in names:
+                    constants.pop(name)
+                    where.pop(name)
+        self.kept_definitions = set(where.values())
+        return constants
 
     # -- diagnostics
     def err(self, code: str, message: str, where: Location) -> None:
@@ -138,6 +172,8 @@ class _Classifier:
     def statement(self, stmt: ast.AST) -> None:
         t = stmt.ast_type
         where = location_of(stmt)
+        if t != ast.ASTType.Definition:
+            self.integers.check(stmt)
         if t == ast.ASTType.Comment:
             return
         if t == ast.ASTType.Program:
@@ -161,8 +197,8 @@ class _Classifier:
                 self.misuse(f"constant names starting with '{INTERNAL_PREFIX}' are reserved for "
                             "the compiled encoding", where)
                 return
-            self.constants[stmt.name] = stmt.value
-            self.program.directives.append(stmt)
+            if where in self.kept_definitions:  # not the second of a duplicate, nor cyclic
+                self.program.directives.append(stmt)
             return
         if t == ast.ASTType.Defined:
             self.program.directives.append(stmt)
@@ -277,22 +313,9 @@ class _Classifier:
         self.program.constraints.append(Constraint(index, stmt, where))
 
     def importance(self, term: ast.AST, where: Location) -> int | None:
-        """The integer value of an importance term: a number, -number, or a #const of one."""
-        if term.ast_type == ast.ASTType.SymbolicTerm:
-            sym = term.symbol
-            if sym.type == clingo.SymbolType.Number:
-                return int(sym.number)
-            if sym.type == clingo.SymbolType.Function and not sym.arguments and sym.name in \
-                    self.constants:
-                return self.importance(self.constants[sym.name], where)
-        if term.ast_type == ast.ASTType.UnaryOperation and \
-                term.operator_type == ast.UnaryOperator.Minus:
-            inner = self.importance(term.argument, where)
-            return None if inner is None else -inner
-        if term.ast_type == ast.ASTType.Function and not term.arguments and term.name in \
-                self.constants:
-            return self.importance(self.constants[term.name], where)
-        return None
+        """The integer value of an importance term: a number, or arithmetic over numbers and
+        ``#const`` names."""
+        return self.integers.value(term)
 
     def desire(self, stmt: ast.AST, head: ast.AST, arity: int, where: Location) -> None:
         if arity != 2 or head.ast_type != ast.ASTType.Function:
@@ -332,8 +355,58 @@ class _Classifier:
                         location_of(plan))
             return
         running = self.check_desire_or_guard_body(stmt.body, "a guard", guard=True)
+        if running is not None and not self.finite_running_domain(stmt, goal, plan, running):
+            return
         index = len(self.program.intentions) + 1
         self.program.intentions.append(IntentionRule(index, stmt, goal, plan, running, where))
+
+    def finite_running_domain(self, stmt: ast.AST, goal: ast.AST | None, plan: ast.AST,
+                              running: ast.AST) -> bool:
+        """Whether the rule keeps the running plan's domain finite. The domain is every plan
+        the rules can propose (asp/engine/running.lp); a rule whose plan is built from the
+        running plan's own parts adds plans to it, and without end when it builds a deeper or
+        a computed term (``step(N+1)`` from ``running(step(N))``, ``again(P)`` from
+        ``running(P)``). So a variable that only the running-plan precondition binds may appear
+        in the plan only as it stands, no deeper than in the precondition, and never in
+        arithmetic."""
+        bound: set[str] = set(variables_in(goal)) if goal is not None else set()
+        for use in body_atoms(stmt.body):
+            if use.positive and use.signature[0] != RUNNING:
+                bound |= set(variables_in(use.node))
+        depth_in_running = _variable_depths(running)
+        # an assignment X = E binds X: from beliefs when E's variables are bound by them, and
+        # from the running plan (as computed, so without end) when one of them is not
+        from_running = set(depth_in_running) - bound
+        assigned: set[str] = set()
+        for item in stmt.body:
+            atom = item.atom if item.ast_type == ast.ASTType.Literal else None
+            if atom is None or atom.ast_type != ast.ASTType.Comparison or \
+                    len(atom.guards) != 1 or \
+                    atom.guards[0].comparison != ast.ComparisonOperator.Equal:
+                continue
+            for side, other in ((atom.term, atom.guards[0].term),
+                                (atom.guards[0].term, atom.term)):
+                if side.ast_type != ast.ASTType.Variable or side.name in bound:
+                    continue
+                if set(variables_in(other)) & from_running:
+                    assigned.add(side.name)
+                else:
+                    bound.add(side.name)
+        for name, depths in _variable_depths(plan, arithmetic_is_deep=True).items():
+            if name in assigned:
+                depths = [10**6]
+            elif name in bound or name not in depth_in_running:
+                continue
+            if max(depths) > max(depth_in_running.get(name, [-1])):
+                how = ("computed from it" if name in assigned else
+                       f"deeper than it stands in running({running}), or in arithmetic")
+                self.err("running-domain",
+                         f"the plan {plan} is built from the running plan ({name}, {how}): "
+                         "every plan a rule proposes can be running, so the running plan's "
+                         f"domain would have no end; bind {name} by a belief, or use it as it "
+                         "stands", location_of(plan))
+                return False
+        return True
 
     def check_desire_or_guard_body(self, body: Sequence[ast.AST], role: str,
                                    guard: bool) -> ast.AST | None:
@@ -390,8 +463,54 @@ class _Classifier:
                         "desires and beliefs must have different names",
                         location_of(desire_rule.desire),
                     )
+        program.diagnostics.extend(self.integers.problems)
         program.diagnostics.extend(stratification(program))
         return program
+
+
+def _variable_depths(term: ast.AST, arithmetic_is_deep: bool = False) -> dict[str, list[int]]:
+    """Each variable of a term and the depths it occurs at (0: the term itself). With
+    ``arithmetic_is_deep``, a variable inside arithmetic counts as infinitely deep."""
+    found: dict[str, list[int]] = {}
+
+    def walk(node: ast.AST, depth: int) -> None:
+        t = node.ast_type
+        if t == ast.ASTType.Variable:
+            if node.name != "_":
+                found.setdefault(node.name, []).append(depth)
+        elif t == ast.ASTType.Function:
+            for arg in node.arguments:
+                walk(arg, depth + 1)
+        elif t == ast.ASTType.Pool:
+            for alt in node.arguments:
+                walk(alt, depth)
+        elif t in (ast.ASTType.BinaryOperation, ast.ASTType.UnaryOperation,
+                   ast.ASTType.Interval):
+            for name in variables_in(node):
+                found.setdefault(name, []).append(10**6 if arithmetic_is_deep else depth)
+
+    walk(term, 0)
+    return found
+
+
+def _names_in(term: ast.AST) -> list[str]:
+    found: list[str] = []
+
+    class _Names(ast.Transformer):
+        def visit_SymbolicTerm(self, node: ast.AST) -> ast.AST:
+            sym = node.symbol
+            if sym.type == clingo.SymbolType.Function and not sym.arguments:
+                found.append(sym.name)
+            return node
+
+        def visit_Function(self, node: ast.AST) -> ast.AST:
+            if not node.arguments:
+                found.append(node.name)
+            node.update(**self.visit_children(node))
+            return node
+
+    _Names()(term)
+    return found
 
 
 def read_agent(files: Sequence[str], allow_scripts: bool = False) -> AgentProgram:
@@ -399,8 +518,8 @@ def read_agent(files: Sequence[str], allow_scripts: bool = False) -> AgentProgra
     parsed = parse_files(files)
     if parsed.errors:
         raise BdiError(parsed.errors)
-    classifier = _Classifier(files, allow_scripts)
-    classifier.program.diagnostics.extend(parsed.diagnostics)
+    classifier = _Classifier(files, allow_scripts, parsed.statements)
+    classifier.program.diagnostics[:0] = parsed.diagnostics
     for stmt in parsed.statements:
         classifier.statement(stmt)
     scripts = [d for d in classifier.program.diagnostics if d.code == "script"]

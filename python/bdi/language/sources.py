@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import os
 import re
+import stat
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -74,22 +75,52 @@ def _position(text: str, offset: int) -> tuple[int, int]:
     return line, column
 
 
+#: The largest file any command reads as rules, percepts or a plan library: far above any
+#: rule base (the shipped agents are a few KiB), far below what would exhaust memory.
+MAX_FILE_BYTES = 8 * 1024 * 1024
+
+
+def regular_file(path: str, what: str = "", included_from: Location | None = None) -> Path:
+    """``path`` as a regular file of at most MAX_FILE_BYTES, or a BdiError saying why not (a
+    directory, a device such as /dev/zero, a FIFO, a missing or huge file)."""
+    where = f" (included at {included_from})" if included_from else ""
+    name = f"{what} {path}" if what else path
+    try:
+        info = os.stat(path)
+    except FileNotFoundError:
+        raise BdiError.single("read", f"cannot read {name}{where}: no such file",
+                              included_from) from None
+    except OSError as exc:
+        raise BdiError.single("read", f"cannot read {name}{where}: {exc.strerror}",
+                              included_from) from None
+    if stat.S_ISDIR(info.st_mode):
+        raise BdiError.single(
+            "read", f"cannot read {name}{where}: it is a directory, not a file", included_from)
+    if not stat.S_ISREG(info.st_mode):
+        raise BdiError.single(
+            "read", f"cannot read {name}{where}: it is not a regular file (a device, a FIFO or "
+                    "a socket: its content has no end or changes)", included_from)
+    if info.st_size > MAX_FILE_BYTES:
+        raise BdiError.single(
+            "read", f"cannot read {name}{where}: {info.st_size:,} bytes, more than the "
+                    f"{MAX_FILE_BYTES:,} a file may have", included_from)
+    return Path(path)
+
+
 def read_text(path: str, included_from: Location | None = None) -> str:
     """The text of one file, or a BdiError that says why it cannot be read."""
     where = f" (included at {included_from})" if included_from else ""
-    p = Path(path)
-    if not p.exists():
-        raise BdiError.single("read", f"cannot read {path}{where}: no such file", included_from)
-    if p.is_dir():
-        raise BdiError.single(
-            "read", f"cannot read {path}{where}: it is a directory, not a file", included_from
-        )
+    p = regular_file(path, included_from=included_from)
     try:
-        data = p.read_bytes()
+        with p.open("rb") as f:
+            data = f.read(MAX_FILE_BYTES + 1)
     except OSError as exc:
         raise BdiError.single(
             "read", f"cannot read {path}{where}: {exc.strerror}", included_from
         ) from None
+    if len(data) > MAX_FILE_BYTES:  # it grew since it was looked at
+        raise BdiError.single("read", f"cannot read {path}{where}: more than "
+                                      f"{MAX_FILE_BYTES:,} bytes", included_from)
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as exc:
@@ -101,18 +132,62 @@ def read_text(path: str, included_from: Location | None = None) -> str:
         ) from None
 
 
-#: clingo's integers are 32-bit and wrap silently past this; deeper nesting has no use in an
-#: agent and would only exhaust the stacks of the tools that walk terms
+#: clingo's integers are 32-bit and wrap silently past this.
 INT_MAX = 2**31 - 1
-MAX_NESTING = 100
-_INTEGER = re.compile(r"(?<![A-Za-z0-9_'])\d+")
+#: How deep a term may nest, counting brackets and operators (``1+1+...`` is as deep as it has
+#: operators). Measured: clingo's parser and grounder crash (SIGSEGV, an exhausted stack) past
+#: about 16,700 levels; this project's own term walkers (Python's recursion limit) past about
+#: 300; no agent has a use for more than a few.
+MAX_DEPTH = 100
+_INTEGER = re.compile(r"(?<![A-Za-z0-9_'])(0[xX][0-9A-Fa-f]+|0[oO][0-7]+|0[bB][01]+|\d+)")
+_OPERATORS = set("+-*/\\&?^~")
+_SEPARATORS = set(",;:=<>!|")
+
+
+def _integer_value(literal: str) -> int:
+    prefix = literal[:2].lower()
+    base = {"0x": 16, "0o": 8, "0b": 2}.get(prefix)
+    return int(literal[2:], base) if base else int(literal)
+
+
+def _depth_problem(path: str, text: str, code: str) -> None:
+    """Refuse a term nested more than MAX_DEPTH levels: each open bracket is a level, and so is
+    each operator since the last separator at its bracket's level."""
+    chains = [0]  # operators since the last separator, per open bracket
+    n = len(code)
+    i = 0
+    while i < n:
+        c = code[i]
+        deeper = False
+        if c in "([{":
+            chains.append(0)
+            deeper = True
+        elif c in ")]}":
+            if len(chains) > 1:
+                chains.pop()
+        elif c in _SEPARATORS or (c == "." and not code.startswith("..", i) and
+                                  not code.startswith("..", i - 1)):
+            chains[-1] = 0
+            if code.startswith(":-", i) or code.startswith(":~", i):
+                i += 1
+        elif c in _OPERATORS or code.startswith("..", i):
+            chains[-1] += 1
+            deeper = True
+            if code.startswith("**", i) or code.startswith("..", i):
+                i += 1
+        if deeper and len(chains) - 1 + sum(chains) > MAX_DEPTH:
+            raise BdiError.single(
+                "syntax", f"a term nested more than {MAX_DEPTH} levels deep (counting brackets "
+                          "and operators); clingo and the tools that walk terms would exhaust "
+                          "their stacks", Location(path, *_position(text, i)))
+        i += 1
 
 
 def lexical_problems(path: str, text: str, allow_empty: bool = False) -> None:
     """Refuse, before clingo sees them, what it would misread or choke on: a character outside
     ASCII in code (clingo's names are ASCII; strings and comments may hold any), an integer
-    clingo would wrap, nesting deeper than MAX_NESTING, and (unless allowed) a file that holds
-    no statement at all."""
+    literal clingo would wrap (decimal, hexadecimal, octal or binary), a term nested deeper than
+    MAX_DEPTH, and (unless allowed) a file that holds no statement at all."""
     code = _code_only(path, text)
     for offset, c in enumerate(code):
         if ord(c) > 127:
@@ -120,21 +195,12 @@ def lexical_problems(path: str, text: str, allow_empty: bool = False) -> None:
                 "syntax", f"{c!r} (U+{ord(c):04X}) outside a string or comment: clingo's names "
                           "and operators are ASCII", Location(path, *_position(text, offset)))
     for match in _INTEGER.finditer(code):
-        if int(match.group()) > INT_MAX:
+        if _integer_value(match.group()) > INT_MAX:
             raise BdiError.single(
                 "syntax", f"the integer {match.group()} is outside clingo's range "
                           f"(-{INT_MAX + 1} to {INT_MAX}); clingo would wrap it silently",
                 Location(path, *_position(text, match.start())))
-    depth = 0
-    for offset, c in enumerate(code):
-        if c in "([{":
-            depth += 1
-            if depth > MAX_NESTING:
-                raise BdiError.single(
-                    "syntax", f"nested more than {MAX_NESTING} levels deep",
-                    Location(path, *_position(text, offset)))
-        elif c in ")]}":
-            depth = max(0, depth - 1)
+    _depth_problem(path, text, code)
     if not allow_empty and not code.strip():
         raise BdiError.single("read", f"{path} holds no statement: an agent file needs at least "
                                       "one rule, fact or declaration", Location(path, 1, 1))

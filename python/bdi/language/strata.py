@@ -33,58 +33,8 @@ class DependencyGraph:
                 for use in body_atoms(rule.node.body):
                     self.edges.setdefault(head, []).append(
                         Edge(use.signature, use.positive, use.location))
-        self.components = self._strongly_connected()
-
-    def _strongly_connected(self) -> list[set[Signature]]:
-        """Tarjan's strongly connected components, iteratively (deep programs would exhaust
-        Python's stack)."""
-        edges = self.edges
-        index: dict[Signature, int] = {}
-        low: dict[Signature, int] = {}
-        stack: list[Signature] = []
-        on_stack: set[Signature] = set()
-        components: list[set[Signature]] = []
-        counter = 0
-
-        def visit(node: Signature) -> None:
-            nonlocal counter
-            index[node] = low[node] = counter
-            counter += 1
-            stack.append(node)
-            on_stack.add(node)
-
-        for root in list(edges):
-            if root in index:
-                continue
-            visit(root)
-            work = [(root, iter(edges.get(root, [])))]
-            while work:
-                node, it = work[-1]
-                advanced = False
-                for edge in it:
-                    w = edge.target
-                    if w not in index:
-                        visit(w)
-                        work.append((w, iter(edges.get(w, []))))
-                        advanced = True
-                        break
-                    if w in on_stack:
-                        low[node] = min(low[node], index[w])
-                if advanced:
-                    continue
-                work.pop()
-                if work:
-                    low[work[-1][0]] = min(low[work[-1][0]], low[node])
-                if low[node] == index[node]:
-                    component: set[Signature] = set()
-                    while True:
-                        w = stack.pop()
-                        on_stack.discard(w)
-                        component.add(w)
-                        if w == node:
-                            break
-                    components.append(component)
-        return components
+        self.components = strongly_connected(
+            {head: [e.target for e in edges] for head, edges in self.edges.items()})
 
     def recursive(self) -> set[Signature]:
         """The predicates on a cycle of dependencies (of any polarity)."""
@@ -139,3 +89,54 @@ class DependencyGraph:
 def stratification(program: AgentProgram) -> list[Diagnostic]:
     """Errors for negation through a cycle of belief predicates (not stratified)."""
     return DependencyGraph(program).negative_cycles()
+
+
+def strongly_connected(edges: dict[Signature, list[Signature]]) -> list[set[Signature]]:
+    """Tarjan's strongly connected components, iteratively (deep programs would exhaust
+    Python's stack), in reverse topological order: a component comes after every component
+    it depends on."""
+    index: dict[Signature, int] = {}
+    low: dict[Signature, int] = {}
+    stack: list[Signature] = []
+    on_stack: set[Signature] = set()
+    components: list[set[Signature]] = []
+    counter = 0
+
+    def visit(node: Signature) -> None:
+        nonlocal counter
+        index[node] = low[node] = counter
+        counter += 1
+        stack.append(node)
+        on_stack.add(node)
+
+    for root in list(edges):
+        if root in index:
+            continue
+        visit(root)
+        work = [(root, iter(edges.get(root, [])))]
+        while work:
+            node, it = work[-1]
+            advanced = False
+            for w in it:
+                if w not in index:
+                    visit(w)
+                    work.append((w, iter(edges.get(w, []))))
+                    advanced = True
+                    break
+                if w in on_stack:
+                    low[node] = min(low[node], index[w])
+            if advanced:
+                continue
+            work.pop()
+            if work:
+                low[work[-1][0]] = min(low[work[-1][0]], low[node])
+            if low[node] == index[node]:
+                component: set[Signature] = set()
+                while True:
+                    w = stack.pop()
+                    on_stack.discard(w)
+                    component.add(w)
+                    if w == node:
+                        break
+                components.append(component)
+    return components

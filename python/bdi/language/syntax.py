@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import clingo
 from clingo import ast
 
-from ..errors import Location, display_path
+from ..errors import BdiError, Location, display_path
 
 Signature = tuple[str, int]
 
@@ -136,3 +136,16 @@ def global_variables(body: Sequence[ast.AST]) -> list[str]:
                 if name not in names:
                     names.append(name)
     return names
+
+
+def parse_term(text: str, what: str, where: Location | None = None) -> clingo.Symbol:
+    """A clingo term written in ``text`` (a running plan on the command line, an atom of a
+    trace), or a BdiError naming ``what`` and ``where``. clingo's own message for text outside
+    ASCII is cut inside a character, so that is refused first."""
+    if not text.isascii() or not text.strip():
+        raise BdiError.single("syntax", f"{what}: '{text}' is not a clingo term (terms are "
+                                        "ASCII)", where)
+    try:
+        return clingo.parse_term(text)
+    except (RuntimeError, UnicodeDecodeError):
+        raise BdiError.single("syntax", f"{what}: '{text}' is not a clingo term", where) from None

@@ -11,8 +11,9 @@ delay=N        the packets arrive N more frames late (0 to 10)
 loss=P         a transmitted command is lost with probability P (0 to 0.2)
 unresponsive=  ``TEAM/NUMBER@SECONDS``: that robot stops responding to commands from that
                simulated second of the match on (its watchdog stops it; ``+`` joins several)
-stall=         ``TEAM/NUMBER:P``: that agent's solve stalls past its time budget on a share P
-               of its cycles (a clingo propagator sleeps inside the solve)
+stall=         ``TEAM/NUMBER:P``: that agent's solve stalls past its budget on a share P of
+               its cycles (under a wall-clock budget a clingo propagator sleeps inside the
+               solve; under a conflict budget the solve is charged 1.5 budgets)
 =============  ==========================================================================
 
 Every random choice comes from the match seed, so a seed gives the same match, faults included.
@@ -34,9 +35,9 @@ import numpy as np
 from soccersim.config import WorldConfig
 from soccersim.frame import TEAMS
 
-from ..engine import Cycle
+from ..engine.budget import ConflictBudget, WallClockBudget
 from ..errors import BdiError
-from ..executive.agent import RobotAgent
+from ..executive.agent import Deliberated, RobotAgent
 
 _ROBOT = re.compile(r"^(blue|yellow)/(\d+)$")
 
@@ -158,24 +159,40 @@ class StallPropagator(clingo.Propagator):
 
 class StallFault:
     """The stall fault of one agent: a share of its cycles, drawn from the seed every cycle,
-    solve past the time budget. Installed as a hook of the agent's cycle."""
+    solve past the budget. Installed as a hook of the agent's cycle: under a wall-clock budget
+    a propagator sleeps inside the solve for 1.5 budgets (the watchdog interrupts it); under a
+    conflict budget the solve is charged 1.5 budgets of conflicts."""
 
     def __init__(self, share: float, rng: np.random.Generator) -> None:
         self.share = share
         self.rng = rng
         self.propagator = StallPropagator()
+        self._charged = False
+        self._charged_stalls = 0
 
     @property
     def stalled(self) -> int:
-        return self.propagator.stalled
+        """How many solves stalled."""
+        return self.propagator.stalled + self._charged_stalls
 
     def install(self, agent: RobotAgent) -> None:
-        agent.deliberator.add_propagator(self.propagator)
+        if not isinstance(agent.deliberator.budget, ConflictBudget):
+            agent.deliberator.add_propagator(self.propagator)
         agent.hooks.append(self)
 
     def before_deliberation(self, agent: RobotAgent) -> None:
-        if self.rng.random() < self.share:  # drawn every cycle, so the schedule follows the seed
-            self.propagator.pending = 1.5 * (agent.deliberator.budget or 0.01)
+        if self.rng.random() >= self.share:  # drawn every cycle: the schedule follows the seed
+            return
+        budget = agent.deliberator.budget
+        if isinstance(budget, ConflictBudget):
+            agent.deliberator.add_cost(budget.conflicts * 3 // 2 + 1)
+            self._charged = True
+        else:
+            seconds = budget.seconds if isinstance(budget, WallClockBudget) else 0.01
+            self.propagator.pending = 1.5 * seconds
 
-    def after_deliberation(self, agent: RobotAgent, cycle: Cycle | None) -> None:
-        self.propagator.pending = 0.0  # a reused cycle did not solve: no stall
+    def after_deliberation(self, agent: RobotAgent, deliberated: Deliberated) -> None:
+        if self._charged and deliberated.overrun:
+            self._charged_stalls += 1  # (a reused cycle did not solve: no stall)
+        self._charged = False
+        self.propagator.pending = 0.0

@@ -24,8 +24,9 @@ from soccersim.packets import VisionPacket
 from soccersim.referee import Event
 from soccersim.world import WorldState
 
-from ..compiler import CompiledAgent, compile_agent
+from ..compiler import DEFAULT_GROUND_LIMIT, CompiledAgent, compile_agent
 from ..engine import SolveWatchdog
+from ..engine.budget import Budget, ConflictBudget, WallClockBudget
 from ..executive.agent import RobotAgent, Step
 from ..executive.pacing import CommandPacer
 from ..executive.sensorial import SensorialConfig, TeamView
@@ -53,8 +54,30 @@ class MatchOptions:
     world: WorldConfig | None = None
     sensorial: SensorialConfig | None = None
     faults: Faults = field(default_factory=Faults)
-    #: the time budget of one deliberation, in ms (None: one vision frame; 0: unbounded)
+    #: the budget of one deliberation cycle (specs/executive.md, "Time budget"): a wall-clock
+    #: one in ms, or one in clasp conflicts (0: unbounded). By default a simulated match has
+    #: DEFAULT_CONFLICTS (deterministic), a real-time one a vision frame of the wall clock.
     budget_ms: float | None = None
+    budget_conflicts: int | None = None
+    #: the most ground rules grounding one agent may produce
+    ground_limit: int | None = DEFAULT_GROUND_LIMIT
+
+    def budget(self, frame_seconds: float) -> Budget | None:
+        """The budget each agent gets."""
+        if self.budget_ms is not None:
+            return WallClockBudget(self.budget_ms / 1000.0) if self.budget_ms > 0 else None
+        if self.budget_conflicts is not None:
+            return ConflictBudget(self.budget_conflicts) if self.budget_conflicts > 0 else None
+        if self.realtime:
+            return WallClockBudget(frame_seconds)
+        return ConflictBudget(DEFAULT_CONFLICTS)
+
+
+#: The conflict budget of a simulated match's cycle. The shipped agents need no conflict at all
+#: (their stable model is found by propagation alone: a budget of 1 gives the same match); clasp
+#: worked through about 76,000 conflicts a second on a small hard problem on this machine, so
+#: this is about 13 ms of search, under half a vision frame (specs/executive.md).
+DEFAULT_CONFLICTS = 1000
 
 
 @dataclass(frozen=True)
@@ -90,16 +113,14 @@ class Match:
         for files in self.roles.values():
             for path in files:
                 if path not in compiled:
-                    compiled[path] = compile_agent([relative(path)])
+                    compiled[path] = compile_agent([relative(path)],
+                                                   ground_limit=options.ground_limit)
         self.sim = Simulation(self.config, seed=options.seed)
         self.views = {team: TeamView(team, self.config.field, options.players,
                                      options.sensorial) for team in (BLUE, YELLOW)}
         link = self.config.command
-        budget_ms = options.budget_ms
-        if budget_ms is None:
-            budget_ms = 1000.0 * self.config.frame_time
-        budget = budget_ms / 1000.0 if budget_ms > 0 else None
-        self.watchdog = SolveWatchdog() if budget is not None else None
+        budget = options.budget(self.config.frame_time)
+        self.watchdog = SolveWatchdog() if isinstance(budget, WallClockBudget) else None
         self.agents = [
             RobotAgent(team, n, compiled[path], self.views[team],
                        pacer=CommandPacer(link.max_rate, keepalive=link.watchdog / 2),

@@ -15,6 +15,7 @@ from __future__ import annotations
 import gzip
 import io
 import json
+import zlib
 from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any, BinaryIO
@@ -25,6 +26,7 @@ from ..engine import Cycle, Deliberation
 from ..errors import BdiError
 from ..executive.agent import Step
 from ..language import AgentProgram
+from ..language.sources import regular_file
 
 Text = Callable[[clingo.Symbol], str]
 
@@ -95,13 +97,17 @@ def step_record(frame: int, time: float, agent: str, program: AgentProgram, step
 
 
 class TraceWriter:
-    """Writes a trace (``.gz`` names are gzip-compressed)."""
+    """Writes a trace (``.gz`` names are gzip-compressed, with a fixed header: no time and no
+    file name in it, so that two runs of a seed give the same bytes, and `cmp` compares them)."""
 
     def __init__(self, path: Path, header: dict[str, Any]) -> None:
         path.parent.mkdir(parents=True, exist_ok=True)
         # closed by close(): the writer lives as long as the match
-        raw: BinaryIO = (gzip.open(path, "wb") if path.suffix == ".gz"  # type: ignore[assignment]  # noqa: SIM115
-                         else open(path, "wb"))  # noqa: SIM115
+        self._file = open(path, "wb")  # noqa: SIM115
+        raw: BinaryIO = self._file
+        if path.suffix == ".gz":
+            raw = gzip.GzipFile(filename="", mode="wb", fileobj=self._file,  # type: ignore[assignment]
+                                mtime=0)
         self.out = io.TextIOWrapper(raw, encoding="utf-8")
         self.write(header)
 
@@ -110,22 +116,54 @@ class TraceWriter:
 
     def close(self) -> None:
         self.out.close()
+        self._file.close()
 
 
 # --------------------------------------------------------------------------- reading
 
 
+#: The longest line a trace may have (a cycle of a full team's percept is a few KiB).
+MAX_LINE_BYTES = 1 << 20
+
+
 def trace_lines(path: Path) -> Iterator[dict[str, Any]]:
-    if not path.is_file():
-        raise BdiError.single("read", f"cannot read {path}: no such file")
+    """The JSON objects of a trace, one per line; a file that is not one (not a regular file,
+    gzip that is truncated or not named .gz, a line that is not an object) is bad input."""
+    regular_file(str(path), "the trace")
+    with path.open("rb") as raw:
+        magic = raw.read(2)
+    if path.suffix == ".gz" and magic != b"\x1f\x8b":
+        raise BdiError.single("trace", f"{path}: not a gzip file, though its name ends in .gz")
+    if path.suffix != ".gz" and magic == b"\x1f\x8b":
+        raise BdiError.single("trace", f"{path}: a gzip file: name it .gz (bdi match writes "
+                                       "trace.jsonl.gz)")
+    if path.suffix == ".rrd" or magic == b"RR":
+        raise BdiError.single("trace", f"{path}: a rerun recording, not a trace: bdi explain reads "
+                                       "the trace (trace.jsonl.gz in the same run folder)")
     opener = gzip.open if path.suffix == ".gz" else open
-    with opener(path, "rt", encoding="utf-8") as f:
-        for number, line in enumerate(f, 1):
-            try:
-                yield json.loads(line)
-            except json.JSONDecodeError:
-                raise BdiError.single("trace", f"{path}:{number}: not a JSON line of a "
-                                               "bdi match trace") from None
+    number = 0
+    try:
+        with opener(path, "rb") as f:
+            while True:
+                line = f.readline(MAX_LINE_BYTES + 1)
+                if not line:
+                    return
+                number += 1
+                if len(line) > MAX_LINE_BYTES:
+                    raise BdiError.single("trace", f"{path}:{number}: a line longer than "
+                                                   f"{MAX_LINE_BYTES:,} bytes: not a trace")
+                try:
+                    record = json.loads(line)
+                except (json.JSONDecodeError, UnicodeDecodeError):
+                    record = None
+                if not isinstance(record, dict):
+                    raise BdiError.single("trace", f"{path}:{number}: not a JSON object of a "
+                                                   "bdi match trace")
+                yield record
+    except (EOFError, gzip.BadGzipFile, zlib.error, OSError) as exc:
+        raise BdiError.single("trace", f"{path}: unreadable after line {number} ({exc}): a "
+                                       "truncated trace (a match that was stopped) ends early"
+                              ) from None
 
 
 def find_cycle(path: Path, agent: str, cycle: int) -> tuple[dict[str, Any], dict[str, Any]]:
@@ -137,12 +175,22 @@ def find_cycle(path: Path, agent: str, cycle: int) -> tuple[dict[str, Any], dict
             if record.get("trace") != "bdi match":
                 raise BdiError.single("trace", f"{path}: not a bdi match trace (no header)")
             header = record
-            if agent not in header["agents"]:
-                known = ", ".join(header["agents"])
+            agents = header.get("agents")
+            if not isinstance(agents, dict) or not all(
+                    isinstance(files, list) and all(isinstance(f, str) for f in files)
+                    for files in agents.values()):
+                raise BdiError.single("trace", f"{path}:1: the header does not name each "
+                                               "agent's rule files")
+            if agent not in agents:
+                known = ", ".join(agents)
                 raise BdiError.single("trace", f"{path}: no agent {agent} (agents: {known})")
             continue
         if record.get("agent") == agent:
-            last = record["cycle"]
+            number = record.get("cycle")
+            if not isinstance(number, int) or not isinstance(record.get("percept"), list):
+                raise BdiError.single("trace", f"{path}: a line of {agent} without its cycle "
+                                               "number or percept: not a bdi match trace")
+            last = number
             if last == cycle:
                 return header, record
     raise BdiError.single("trace", f"{path}: agent {agent} has no cycle {cycle} (its cycles "

@@ -23,7 +23,7 @@ import clingo
 from clingo import ast
 
 from .. import paths
-from ..compiler import CompiledAgent, rewrite
+from ..compiler import DEFAULT_GROUND_LIMIT, CompiledAgent, rewrite
 from ..engine.ground import GroundingMessages, ground, running_literals, sensed_literals
 from ..errors import BdiError, Diagnostic, Location, Severity, error, warning
 from ..language import AgentProgram, IntentionRule, read_agent
@@ -212,8 +212,8 @@ def _ground(agent: CompiledAgent) -> tuple[clingo.Control | None, list[Diagnosti
     messages = GroundingMessages()
     try:
         control, _ = ground(agent, extra_files=[paths.CHECK_PROPERTIES], messages=messages)
-    except BdiError:
-        return None, messages.errors, messages.rule_locations
+    except BdiError as exc:
+        return None, messages.errors or exc.diagnostics, messages.rule_locations
     control.add("witness", [], _witness_part(agent.program))
     return control, [], []
 
@@ -402,8 +402,14 @@ def _strict_only(program: AgentProgram, sig: Signature) -> bool:
 # --------------------------------------------------------------------------- the whole check
 
 
+#: Errors after which the semantic checks do not run: clingo would wrap the program's integers,
+#: misread them in aggregates, or ground the running plan's domain without end.
+MEANINGLESS_TO_CLINGO = {"integer-range", "running-domain", "const"}
+
+
 def check_agent(files: Sequence[str], plans: Path = PLAN_LIBRARY,
-                allow_scripts: bool = False) -> list[Finding]:
+                allow_scripts: bool = False,
+                ground_limit: int | None = DEFAULT_GROUND_LIMIT) -> list[Finding]:
     """Every finding about an agent: errors first, then warnings, each in file order.
     Raises BdiError when the files cannot be read or parsed."""
     program = read_agent(files, allow_scripts=allow_scripts)
@@ -413,11 +419,13 @@ def check_agent(files: Sequence[str], plans: Path = PLAN_LIBRARY,
     findings += desires_without_intention(program)
     findings += unknown_plans(program, library, plans)
     unstratified = any(d.code == "unstratified" for d in program.diagnostics)
+    if any(d.code in MEANINGLESS_TO_CLINGO for d in program.diagnostics):
+        return sort_findings(findings)  # grounding it would wrap, misread or never end
     statements = rewrite(program)
     control = None
     left_out: list[Location] = []
     for _ in range(10):  # each round leaves out the rules clingo found unsafe
-        agent = CompiledAgent(program, statements)
+        agent = CompiledAgent(program, statements, ground_limit=ground_limit)
         control, errors, rules = _ground(agent)
         note = "; the semantic checks ran without this rule"
         findings += [Finding(replace(e, message=e.message + note)) for e in errors]

@@ -24,7 +24,7 @@ from clingo import ast
 from ..compiler import CompiledAgent, compile_agent
 from ..engine.ground import ground
 from ..language import IntentionRule
-from ..language.syntax import variables_in
+from ..language.syntax import parse_term, variables_in
 from ..match.trace import find_cycle
 
 Symbol = clingo.Symbol
@@ -142,9 +142,9 @@ def _rule_text(rule: Any) -> str:
 
 def explain_text(agent: CompiledAgent, record: dict[str, Any]) -> str:
     program = agent.program
-    percept = [clingo.parse_term(a) for a in record["percept"]]
+    percept = [parse_term(str(a), "an atom of the trace's percept") for a in record["percept"]]
     was = record.get("was_running")
-    running = clingo.parse_term(was) if was else None
+    running = parse_term(str(was), "the trace's running plan") if was else None
     result = explain_cycle(agent, percept, running)
     atoms, facts = result["atoms"], result["facts"]
     justified: dict[Symbol, int] = {a.arguments[0]: a.arguments[1].number

@@ -16,6 +16,7 @@ from clingo import ast
 from ..engine import Inadmissible, PerceptError, UnknownAtoms, UnknownRunningPlan
 from ..errors import BdiError, Diagnostic, Location, error
 from ..language import AgentProgram, parse_files
+from ..language.integers import Evaluator
 from ..language.syntax import (
     INTERNAL_PREFIX,
     RESERVED,
@@ -47,7 +48,9 @@ def read_percept(path: str) -> PerceptFile:
     parsed = parse_files([path], allow_empty=True)
     problems: list[Diagnostic] = list(parsed.errors)
     atoms: list[tuple[clingo.Symbol, Location]] = []
+    integers = Evaluator({})
     for stmt in parsed.statements:
+        integers.check(stmt)
         if stmt.ast_type in (ast.ASTType.Program, ast.ASTType.Comment):
             continue
         where = location_of(stmt)
@@ -81,6 +84,7 @@ def read_percept(path: str) -> PerceptFile:
             problems.append(error("percept", f"cannot evaluate the atom {term}", where))
             continue
         atoms.append((symbol, where))
+    problems += integers.problems
     if problems:
         raise BdiError(problems)
     return PerceptFile(path, tuple(atoms))

@@ -60,7 +60,7 @@ class PerceptSpace:
         """One random admissible percept (None if no percept is admissible)."""
         self._draws += 1
         config: Any = self.control.configuration
-        config.solver.seed = str(self.seed * 1_000_003 + self._draws)
+        config.solver.seed = str((self.seed * 1_000_003 + self._draws) % 2**31)
         config.solve.models = "1"
         with self.control.solve(yield_=True) as handle:
             for model in handle:

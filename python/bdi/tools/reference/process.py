@@ -7,10 +7,16 @@ requests are Prolog terms; answers are clingo terms (specs/reference.pl, "Protoc
 
 from __future__ import annotations
 
+import ctypes
+import ctypes.util
+import os
+import select
 import shutil
+import signal
 import subprocess
 import tempfile
 import threading
+import time
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -21,6 +27,7 @@ from ... import paths
 from ...compiler import CompiledAgent
 from ...engine import Applicable, Deliberation, Justified, Reaction, Selected
 from ...errors import BdiError
+from ...language.sources import regular_file
 from ...language.syntax import INTERNAL_PREFIX, RUNNING
 from .translate import predicate, quote, symbol_atom, symbol_term, translate
 
@@ -41,19 +48,38 @@ class PrologError(RuntimeError):
     """The reference process answered with an error, or stopped."""
 
 
-class PrologProcess:
-    """One ``swipl`` running ``reference:serve``; requests are answered in order."""
+class ReferenceTimeout(PrologError):
+    """The reference did not answer a request in time (it was stopped)."""
 
-    def __init__(self, reference: Path = REFERENCE_PL) -> None:
+    def __init__(self, seconds: float, request: str) -> None:
+        self.seconds = seconds
+        self.request_text = request
+        super().__init__(f"the reference did not answer within {seconds:g} s")
+
+
+def _die_with_parent() -> None:
+    """In the child, before exec: the kernel kills it when the process that started it dies
+    (PR_SET_PDEATHSIG), whatever signal ended that one, so no swipl is ever left behind."""
+    libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6", use_errno=True)
+    libc.prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG
+
+
+class PrologProcess:
+    """One ``swipl`` running ``reference:serve``; requests are answered in order, each within
+    ``timeout`` seconds (past it the process is killed and ReferenceTimeout raised). The
+    process dies with its parent."""
+
+    def __init__(self, reference: Path = REFERENCE_PL, timeout: float = 10.0) -> None:
         self.reference = reference
-        if not reference.is_file():
-            raise BdiError.single("read", f"cannot read {reference}: no such file")
+        self.timeout = timeout
+        regular_file(str(reference), "the Prolog reference")
         self._process = subprocess.Popen(
             [swipl_path(), "-q", "-f", "none", "-g", "reference:serve", "-t", "halt",
              str(reference)],
             stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-            text=True, bufsize=1,
+            bufsize=0, preexec_fn=_die_with_parent,
         )
+        self._pending = b""
         self._stderr: list[str] = []
         self._drain = threading.Thread(target=self._read_stderr, daemon=True)
         self._drain.start()
@@ -65,23 +91,38 @@ class PrologProcess:
     def _read_stderr(self) -> None:
         assert self._process.stderr is not None
         for line in self._process.stderr:
-            self._stderr.append(line.rstrip("\n"))
+            self._stderr.append(line.decode("utf-8", "replace").rstrip("\n"))
 
-    def request(self, text: str) -> str:
+    def _line(self, deadline: float, text: str) -> str:
+        """The next line of the process's output, waiting until ``deadline`` at most."""
+        stdout = self._process.stdout
+        assert stdout is not None
+        while b"\n" not in self._pending:
+            left = deadline - time.monotonic()
+            ready, _, _ = select.select([stdout], [], [], max(0.0, left))
+            if not ready:
+                self.kill()
+                raise ReferenceTimeout(self.timeout, text)
+            chunk = os.read(stdout.fileno(), 65536)
+            if not chunk:
+                raise PrologError(self._died())
+            self._pending += chunk
+        line, _, self._pending = self._pending.partition(b"\n")
+        return line.decode("utf-8", "replace")
+
+    def request(self, text: str, timeout: float | None = None) -> str:
         """Send one request (a Prolog term ending with '.') and return the answer line."""
-        stdin, stdout = self._process.stdin, self._process.stdout
-        assert stdin is not None and stdout is not None
+        stdin = self._process.stdin
+        assert stdin is not None
         try:
-            stdin.write(text + "\n")
-            stdin.flush()
+            stdin.write((text + "\n").encode("utf-8"))
         except BrokenPipeError:
             raise PrologError(self._died()) from None
+        deadline = time.monotonic() + (self.timeout if timeout is None else timeout)
         while True:
-            line = stdout.readline()
-            if not line:
-                raise PrologError(self._died())
+            line = self._line(deadline, text)
             if line.startswith(_ANSWER):
-                answer = line[len(_ANSWER):].rstrip("\n")
+                answer = line[len(_ANSWER):]
                 if answer.startswith("error "):
                     raise PrologError(answer[len("error "):])
                 return answer
@@ -102,7 +143,9 @@ class PrologProcess:
 
     def kill(self) -> None:
         """Stop the process at once (a request waiting for it then raises PrologError)."""
-        self._process.kill()
+        if self._process.poll() is None:
+            self._process.kill()
+            self._process.wait()
 
     def close(self) -> None:
         if self._process.poll() is None:
@@ -112,6 +155,7 @@ class PrologProcess:
                 self._process.wait(timeout=5)
             except (OSError, subprocess.TimeoutExpired):
                 self._process.kill()
+                self._process.wait()
         self._folder.cleanup()
 
     def __enter__(self) -> PrologProcess:
