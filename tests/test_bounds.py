@@ -242,3 +242,20 @@ def test_a_wall_clock_budget_covers_the_first_solve(write) -> None:
     with pytest.raises(Overrun) as overrun:
         deliberator.cycle([clingo.Function("u")], None)
     assert "over its budget of 50.0 ms" in str(overrun.value)
+
+
+def test_devices_are_refused_wherever_a_file_is_read(bdi, tmp_path: Path) -> None:
+    """/dev/zero as a percept, included by a percept, or named as an agent's rule file by a
+    trace's header: each a located refusal, at once."""
+    paper = str(paths.EXAMPLES_DIR / "paper.lp")
+    percept = tmp_path / "percept.lp"
+    percept.write_text('#include "/dev/zero".\n')
+    for given in ("/dev/zero", str(percept)):
+        run = timed(bdi, "decide", paper, "--percept", given)
+        assert run.code == 2 and "/dev/zero" in run.err and "not a regular file" in run.err
+    trace = tmp_path / "trace.jsonl"
+    trace.write_text('{"trace": "bdi match", "agents": {"blue/0": ["/dev/zero"]}}\n'
+                     '{"agent": "blue/0", "cycle": 1, "frame": 0, "time": 0.0, '
+                     '"percept": [], "was_running": null}\n')
+    run = timed(bdi, "explain", str(trace), "--agent", "blue/0", "--cycle", "1")
+    assert run.code == 2 and "/dev/zero" in run.err and "not a regular file" in run.err, run.err
