@@ -8,7 +8,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: setup test check match compare bench soak lint clean
+.PHONY: setup test check match compare mutants bench soak lint clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -50,6 +50,11 @@ compare: setup
 	  $(BIN)/bdi compare $$agent --cycles 1000 || exit $$?; \
 	done
 	$(BIN)/bdi compare --generated 500 --cycles 10
+
+## mutants: mutation testing of the comparison: each single-point change to the semantics
+## (reference, encoding, multi-shot engine) in a scratch copy, then bdi compare --generated
+mutants: setup
+	$(BIN)/python -m bdi.tools.mutants --tests --out bench/mutants.json
 
 ## bench: every benchmark in one run (deliberation latency against the Prolog reference,
 ## scaling, stability, world and match speed); one table, and bench/results.json

@@ -17,6 +17,9 @@
       '#intention_rule'(R, K, P)
                                 holds when the guard of intention rule R holds (Def. 5)
       '#reaction_rule'(R, P)    holds when the guard of reactive rule R holds
+      '#violated'(C, Vars)      holds when the body of admissible-perception constraint C holds
+                                for the bindings Vars (a '#tuple' of its variables, in order of
+                                first appearance)
 
     Terms are Prolog terms, except for what Prolog lacks: clingo strings are '#str'(Text),
     tuples '#tuple'(...), negated constants and functions '#neg'(T), #inf and #sup '#inf' and
@@ -39,10 +42,11 @@
 %!  cycle(+Agent, +Percept, +Running, -Result, -Micros)
 %   One deliberative cycle of section 4.4 for Agent (a module): Percept is the list of sensed
 %   atoms (already prefixed), Running is none or some(Plan). Result is
-%   result(JD, AI, Reactions, Selected) and Micros the time steps 1 to 5 took.
-cycle(Agent, Percept, Running, result(JD, AI, Reactions, Selected), Micros) :-
+%   result(JD, AI, Reactions, Selected, Violations) and Micros the time steps 1 to 5 took.
+cycle(Agent, Percept, Running, result(JD, AI, Reactions, Selected, Violations), Micros) :-
     get_time(Start),
     update_percept(Agent, Percept, Running),          % step 1
+    violations(Agent, Violations),                    % step 1: is the percept admissible?
     applicable_reactions(Agent, Reactions),           % step 2
     justified_desires(Agent, JD),                     % step 3
     applicable_intentions(Agent, JD, AI),             % step 4
@@ -59,6 +63,14 @@ update_percept(Agent, Percept, Running) :-
     forall(member(Atom, Percept), assertz(Agent:Atom)),
     (   Running = some(Plan) -> assertz(Agent:'#running'(Plan)) ; true ),
     abolish_all_tables.                               % tabled beliefs depend on phi
+
+%   A percept is admissible iff the body of no admissible-perception constraint holds with
+%   its actual beliefs; Violations lists each constraint and bindings that hold (none: the
+%   percept is admissible). The cycle goes on either way, so that both engines are compared
+%   on everything.
+violations(Agent, Violations) :-
+    findall(v(C, Vars), Agent:'#violated'(C, Vars), V0),
+    sort(V0, Violations).
 
 % --------------------------------------------------------------------------- beliefs (4.1)
 
@@ -268,12 +280,15 @@ write_selected(none) :- write(none).
 write_selected(selected(P, I, R)) :-
     write('s('), write_clingo(P), format(",~w,~w)", [I, R]).
 
-write_result(result(JD, AI, Reactions, Selected), Micros) :-
+write_violation(v(C, Vars)) :- format("v(~w,", [C]), write_clingo(Vars), write(')').
+
+write_result(result(JD, AI, Reactions, Selected, Violations), Micros) :-
     write('result('),
     write_list(write_justified, JD), write(','),
     write_list(write_applicable, AI), write(','),
     write_list(write_reaction, Reactions), write(','),
-    write_selected(Selected), format(",~w)", [Micros]).
+    write_selected(Selected), write(','),
+    write_list(write_violation, Violations), format(",~w)", [Micros]).
 
 % --------------------------------------------------------------------------- the server
 

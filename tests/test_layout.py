@@ -72,7 +72,8 @@ def test_layers_import_one_way(folder: Path, forbidden: str) -> None:
 
 
 @pytest.mark.parametrize(("pattern", "home"), [
-    (r"ENGINE_ENTRY|select-(aggregate|optimize)\.lp\b", ["compiler.py", "paths.py"]),
+    (r"ENGINE_ENTRY|select-(aggregate|optimize)\.lp\b",
+     ["compiler.py", "paths.py", "tools/mutants.py"]),  # (the mutants name files to change)
     (r'f"[to]\{number|in "to"', ["executive/names.py"]),  # robot names me/tN/oN
     (r"def wrap|math\.remainder|math\.fmod", []),  # angle wrapping: soccersim.frame only
     (r"def (attack_)?direction\(", []),  # team direction: soccersim.frame only

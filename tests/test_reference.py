@@ -94,7 +94,7 @@ def test_arithmetic_aggregates_and_conditions_agree_exhaustively(prolog: PrologP
     result = comparator.exhaustive(limit=100_000)
     assert result.disagreements == []
     # 1 + 7 + 21 admissible percepts (at most two values), each under every running plan
-    assert result.cycles == 29 * (1 + len(comparator.deliberator.plans))
+    assert result.cycles == 29 * (1 + len(comparator.plans))
 
 
 RECURSION = """
@@ -159,7 +159,8 @@ def test_compare_cli_reports_a_disagreement(bdi, altered_reference: Path) -> Non
     altered = ["--reference", str(altered_reference)]
     run = bdi("compare", PAPER, "--cycles", "300", "--seed", "3", *altered)
     assert run.code == 1, run.err
-    assert re.search(r"cycle \d+: the engines disagree on selected", run.out)
+    assert re.search(r"cycle \d+: the ASP engine \(aggregate\) and the reference disagree on "
+                     r"selected", run.out)
     assert "  percept: " in run.out and "ASP engine" in run.out
     assert re.search(rf"{re.escape(PAPER)}: 300 cycles, [1-9]\d* disagreements$", run.out)
     run = bdi("compare", PAPER, "--cycles", "300", "--seed", "3", "--format", "json", *altered)
@@ -235,3 +236,43 @@ def test_constants_agree_wherever_they_stand(bdi, write) -> None:
     run = bdi("compare", path, "--exhaustive", "--format", "json")
     assert run.code == 0, run.out + run.err
     assert json.loads(run.out)["disagreements"] == 0
+
+
+CARRIED = """
+#external u.
+#external v.
+desire(d, 5) :- u.
+desire(e, 9) :- v.
+intention(d, approach) :- u.
+intention(e, kick) :- v, running(approach).
+intention(e, wait) :- v.
+"""
+
+
+def test_percept_files_are_one_sequence_the_running_plan_carried(bdi, write) -> None:
+    """`compare --percepts` runs its files as consecutive cycles: the second cycle (v) starts
+    from the plan the first selected (approach), so `kick` applies; an engine that dropped the
+    running plan between files would select `wait` and disagree."""
+    from bdi.tools.reference.compare import Comparator, MultiShot
+
+    agent_file = write(CARRIED)
+    first, second = write("u.\n", "p1.lp"), write("v.\n", "p2.lp")
+    run = bdi("compare", agent_file, "--percepts", first, second, "--format", "json")
+    assert run.code == 0 and json.loads(run.out)["disagreements"] == 0, run.out + run.err
+    with PrologProcess(REFERENCE_PL) as process:
+        comparator = Comparator(compile_agent([agent_file]), process)
+        comparator.step(atoms("u."))
+        assert str(comparator.next_running) == "approach"
+        second_cycle = comparator.step(atoms("v."))
+        assert second_cycle.deliberation is not None
+        assert str(second_cycle.deliberation.selected.plan) == "kick"  # type: ignore[union-attr]
+        assert comparator.result.disagreements == []
+
+        forgetful = Comparator(compile_agent([agent_file]), process)
+        for engine in forgetful.engines:  # the engine side forgets the running plan
+            if isinstance(engine, MultiShot):
+                answer = engine.answer
+                engine.answer = lambda p, r, b, answer=answer: answer(p, None, b)  # type: ignore[method-assign]
+        forgetful.step(atoms("u."))
+        forgetful.step(atoms("v."))
+        assert {d.cycle for d in forgetful.result.disagreements} == {2}

@@ -84,3 +84,17 @@ def test_compiled_program_is_self_contained(tmp_path: Path) -> None:
     assert "#include" not in text.replace("% ---- ", "")
     for name in ("justified.lp", "applicable.lp", "select-aggregate.lp"):
         assert (paths.ENGINE_ENTRY.parent / name).read_text().splitlines()[2] in text
+
+
+@pytest.mark.parametrize("selection", list(Selection))
+def test_an_inadmissible_percept_leaves_the_compiled_program_without_a_model(
+        bdi, tmp_path: Path, selection: Selection) -> None:
+    """Two ball holders: the constraint of admissible perceptions holds as written for stock
+    clingo, which has no answer set (specs/language.md)."""
+    out = tmp_path / "paper.lp"
+    assert bdi("compile", PAPER, "--selection", selection.value, "-o", str(out)).code == 0
+    percept = tmp_path / "two-holders.lp"
+    percept.write_text("hasBall(me). hasBall(y1). pos(middle, left, me).\n")
+    run = subprocess.run([sys.executable, "-m", "clingo", str(out), str(percept)],
+                         capture_output=True, text=True, timeout=60)
+    assert "UNSATISFIABLE" in run.stdout and "Answer:" not in run.stdout, run.stdout

@@ -35,6 +35,7 @@ from .tools.reference.compare import (
     Comparison,
     compare_generated,
     json_report,
+    selections,
     text_report,
 )
 from .tools.reference.process import PrologError, PrologProcess, ReferenceTimeout
@@ -176,18 +177,19 @@ def _compare(args: argparse.Namespace, beliefs: bool) -> tuple[Comparison, str]:
         if args.generated is not None:
             with tempfile.TemporaryDirectory(prefix="bdi-generated-") as folder:
                 result = compare_generated(process, args.generated, args.cycles, args.seed,
-                                           Path(folder), beliefs)
+                                           Path(folder), beliefs, selections(args.selection))
             label = f"generated agents (seeds {args.seed}..{args.seed + args.generated - 1})"
         else:
-            agent = _compile(args)
-            comparator = Comparator(agent, process, beliefs)
+            agent = compile_agent(args.agent, DEFAULT_SELECTION, args.allow_scripts,
+                                  _ground_limit(args))
+            comparator = Comparator(agent, process, beliefs, selections(args.selection))
             if args.exhaustive:
                 result = comparator.exhaustive(args.limit)
             elif args.percepts:
                 percepts = read_percepts(args.percepts)
-                for percept in percepts:
+                for percept in percepts:  # one sequence: the running plan is carried
                     try:
-                        comparator.carried(iter([percept.symbols]))
+                        comparator.step(percept.symbols)
                     except PerceptError as exc:
                         raise explain_percept_error(exc, agent.program, percept) from None
                 result = comparator.result
@@ -342,8 +344,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--format", choices=["text", "json"], default="text")
     p.add_argument("--no-beliefs", action="store_true",
                    help="do not compare the actual beliefs (Def. 2), only desires on")
-    p.add_argument("--selection", choices=[s.value for s in Selection],
-                   default=DEFAULT_SELECTION.value, help="selection encoding of the engine")
+    p.add_argument("--selection", choices=[*(s.value for s in Selection), "both"],
+                   default="both", help="the selection encodings compared, each as the "
+                   "multi-shot engine and as the compiled program (default: both)")
     p.add_argument("--reference", default=str(paths.REFERENCE_PL), metavar="FILE.pl",
                    help="the Prolog reference semantics (default: specs/reference.pl)")
     p.add_argument("--allow-scripts", action="store_true", help=argparse.SUPPRESS)

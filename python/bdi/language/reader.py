@@ -290,8 +290,18 @@ class _Classifier:
         else:
             self.belief(stmt, tuple(sigs), where)
 
+    def classical_negation(self, use: AtomUse) -> bool:
+        """Refuse ``-p`` in a body, as in a head: the language has no classical negation."""
+        if not use.signature[0].startswith("-"):
+            return False
+        self.err("syntax", "classical negation (-p) is not part of the rule language; use a "
+                           "predicate of its own for the negative fact", use.location)
+        return True
+
     def check_reserved_in_belief_body(self, use: AtomUse, role: str) -> None:
         name, arity = use.signature
+        if self.classical_negation(use):
+            return
         if name in RESERVED:
             self.misuse(f"{role} may not depend on {name}/{arity}: beliefs come before desires, "
                         "intentions and the running plan", use.location)
@@ -425,6 +435,8 @@ class _Classifier:
                                 "running(Plan), outside aggregates and conditions", use.location)
                 else:
                     running.append(use)
+            elif self.classical_negation(use):
+                continue
             elif name in RESERVED:
                 self.misuse(f"{role} may not use {name}/{arity}: desires and intentions are "
                             "computed from beliefs, never the other way round", use.location)

@@ -14,10 +14,17 @@ stratified by construction:
 * arithmetic, comparisons, ``#count``/``#sum``/``#min``/``#max`` aggregates and conditional
   literals over lower layers;
 * admissible-perception constraints over sensed atoms;
-* desires ``d<i>`` with and without arguments, importances drawn with ties;
-* intention rules with variables, plans shared across rules, running-plan preconditions, and
+* desires ``d<i>`` with and without arguments, importances drawn with ties, and several rules
+  per desire whose justifications often hold together (so the highest importance must win);
+* intention rules with variables and several plan instances each (over objects, and over
+  ``item/1``, terms on which clingo's order and Prolog's standard order differ: negated
+  functions, strings, tuples), plans shared across rules, running-plan preconditions with and
+  without variables (a plan may reuse a variable the precondition binds, as it stands),
   desires whose arguments are bound only by the justified desire;
-* reactive rules.
+* several reactive rules, often applicable together.
+
+Every definition of the semantics has something to tell apart in them: `make mutants` checks
+that `bdi compare --generated` catches each single-point change to the semantics.
 """
 
 from __future__ import annotations
@@ -36,7 +43,7 @@ class GeneratorConfig:
     desires: int = 3
     desire_rules: int = 5
     intention_rules: int = 6
-    reaction_rules: int = 1
+    reaction_rules: int = 3
     constraints: int = 1
     plans: int = 4
     importances: tuple[int, ...] = (1, 5, 5, 10, 20)
@@ -116,6 +123,10 @@ class _Generator:
     def generate(self) -> str:
         cfg, rng, out = self.cfg, self.rng, self.lines
         out.append(f"obj({';'.join(self.objects)}).")
+        # terms clingo orders one way and Prolog's standard order another (tie-breaks)
+        # (functions only: numbers, constants and strings come first in both orders)
+        out.append("item(-f(o1); g(o1,o2); f(o2); -g(o2,o1); (o1,o2)).")
+        out.append("#external has(I) : item(I).")
         for _ in range(cfg.objects):
             out.append(f"link({self.const()},{self.const()}).")
         strict = [_Pred("obj", 1), _Pred("link", 2)]
@@ -175,6 +186,14 @@ class _Generator:
             head = d.name + self.head_args(d.arity, bound)
             imp = rng.choice(cfg.importances)
             out.append(f"desire({head}, {imp}) :- {', '.join(lits) or 'obj(o1)'}.")
+        # desires justified by several rules at once, with other importances
+        for d in desires:
+            lit = self.atom(rng.choice([q for q in sensed if q.name != "level"]), [],
+                            may_bind=True)[0]
+            imps = rng.sample(cfg.importances, 2)
+            head = d.name + ("(o1)" if d.arity == 1 else "")
+            for imp in imps:
+                out.append(f"desire({head}, {imp}) :- {lit}.")
         # plans: shared shapes so that several rules propose the same plan
         plans = [_Pred(f"p{i}", rng.choice((0, 1, 1, 2))) for i in range(cfg.plans)]
         rules: list[tuple[bool, str]] = []  # (reactive, text)
@@ -192,8 +211,26 @@ class _Generator:
                 guard.append(self.running_literal(plans, bound))
             plan = self.plan(plans, bound)
             rules.append((False, f"intention({goal}, {plan}) :- {', '.join(guard) or 'obj(o1)'}."))
+        for _ in range(max(1, cfg.intention_rules // 3)):
+            d = rng.choice(desires)
+            goal = d.name + ("(X)" if d.arity == 1 else "")
+            guard, bound = self.body(usable, negatable, min_pos=0,
+                                     bound=["X"] if d.arity == 1 else [])
+            roll = rng.random()
+            if roll < 0.4:  # several instances, over terms of every kind the percept has
+                plan = "pick(I)"
+                guard.append("has(I)" if rng.random() < 0.7 else "item(I)")
+            elif roll < 0.7:  # several instances over objects
+                plan = f"{rng.choice(plans).name}x(O)"
+                guard.append("obj(O)")
+            else:  # a running-plan precondition whose variable the plan reuses
+                p = rng.choice([q for q in plans if q.arity >= 1] or plans)
+                args = ",".join(("V" if i == 0 else self.const()) for i in range(p.arity))
+                guard.append(f"running({p.name}({args}))" if p.arity else f"running({p.name})")
+                plan = "after(V)" if p.arity else "after(o1)"
+            rules.append((False, f"intention({goal}, {plan}) :- {', '.join(guard) or 'obj(o1)'}."))
         for _ in range(cfg.reaction_rules):
-            lits, bound = self.body(usable, negatable, min_pos=2)
+            lits, bound = self.body(usable, negatable, min_pos=1)
             if rng.random() < 0.2:
                 lits.append(self.running_literal(plans, bound))
             plan = self.plan(plans, bound)

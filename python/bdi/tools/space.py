@@ -16,6 +16,8 @@ from typing import Any
 import clingo
 from clingo import ast
 
+from ..compiler import DEFAULT_GROUND_LIMIT
+from ..engine.ground import GroundLimitExceeded, ground_bounded, runaway
 from ..errors import BdiError, error
 from ..language import AgentProgram
 
@@ -30,10 +32,14 @@ def choice_over(decl: ast.AST) -> ast.AST:
 
 @dataclass
 class PerceptSpace:
-    """Admissible percepts of one agent: sampled at random or enumerated exhaustively."""
+    """Admissible percepts of one agent: sampled at random or enumerated exhaustively. With
+    ``admissible=False``, any set of sensed atoms in their domains (the constraints left out:
+    some of them are not admissible)."""
 
     program: AgentProgram
     seed: int = 0
+    admissible: bool = True
+    ground_limit: int | None = DEFAULT_GROUND_LIMIT
 
     def __post_init__(self) -> None:
         args = ["--rand-freq=1", "--sign-def=rnd", f"--seed={self.seed}"]
@@ -45,13 +51,17 @@ class PerceptSpace:
                 builder.add(choice_over(decl.node))
             for rule in self.program.beliefs:
                 builder.add(rule.node)
-            for c in self.program.constraints:
-                builder.add(c.node)
+            if self.admissible:
+                for c in self.program.constraints:
+                    builder.add(c.node)
         names = sorted(self.program.sensed_signatures)
         show = " ".join(f"#show {n}/{a}." for n, a in names)
         self.control.add("base", [], "#show.\n" + show)
         try:
-            self.control.ground([("base", [])])
+            ground_bounded(self.control, self.ground_limit)
+        except GroundLimitExceeded:
+            assert self.ground_limit is not None
+            raise runaway(self.program, self.ground_limit) from None
         except RuntimeError:
             raise BdiError([error("ground", "cannot ground the percept space")]) from None
         self._draws = 0

@@ -1,24 +1,42 @@
 """Differential comparison: the ASP engine against the Prolog reference, cycle by cycle.
 
-Both engines get the same cycles: sampled admissible percepts with the running plan carried
-from one cycle's selection to the next, given percept files (carried the same way), or, with
-``exhaustive``, every admissible percept under every running plan. Per cycle we compare the
-actual beliefs (Def. 2), the justified desires with their importance (Def. 4), the applicable
-intentions and reactive rules (Def. 6) and the selected plan.
+Every cycle goes to the Prolog reference (specs/reference.pl) and to the ASP side in two forms
+for each selection encoding: the multi-shot engine (one grounded Control, externals assigned
+every cycle) and the compiled program of `bdi compile` solved fresh with the percept as facts
+(clingo's own reading of the plain program). A fault in the multi-shot bookkeeping shows in
+the first and not in the second; a fault in the encoding shows in both.
+
+The cycles are sampled percepts (most of them admissible, some with the constraints left out,
+which may not be), with the running plan carried from one cycle's selection to the next, given
+percept files (carried the same way), or, with ``exhaustive``, every admissible percept under
+every running plan. Per cycle and engine we compare the actual beliefs (Def. 2), the justified
+desires with their importance (Def. 4), the applicable intentions and reactive rules (Def. 6),
+the selected plan and the violated admissible-perception constraints; a compiled program with
+no model (stock clingo's answer to an inadmissible percept) must meet a percept the reference
+finds inadmissible.
 """
 
 from __future__ import annotations
 
+import random
 from collections.abc import Iterator, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol
 
 import clingo
 
-from ...compiler import CompiledAgent, compile_agent
-from ...engine import Deliberation, Deliberator
+from ...compiler import CompiledAgent, Selection, compile_agent
+from ...engine import (
+    Deliberation,
+    Deliberator,
+    Inadmissible,
+    NoStableModel,
+    UnknownRunningPlan,
+)
+from ...engine.solve import read_model
 from ...errors import BdiError
+from ...language.syntax import INTERNAL_PREFIX, RUNNING
 from ...match.trace import deliberation_json
 from ..generate import generate_agent
 from ..space import PerceptSpace
@@ -31,18 +49,95 @@ Percept = list[Symbol]
 COUNT_CAP = 2_000_000
 
 #: The parts of a cycle's answer that are compared, in the order they are reported.
-PARTS = ("beliefs", "justified", "applicable", "reactions", "selected")
+PARTS = ("beliefs", "justified", "applicable", "reactions", "selected", "violations")
+
+#: The share of sampled cycles whose percept comes from the space without constraints.
+UNCONSTRAINED_SHARE = 0.25
 
 
 @dataclass(frozen=True)
 class Answer:
-    """One engine's answer for one cycle."""
+    """One engine's answer for one cycle; ``deliberation`` is None when the program had no
+    model (the compiled program on an inadmissible percept), or when the engine refused the
+    cycle (``refused`` says why)."""
 
-    deliberation: Deliberation
+    deliberation: Deliberation | None
     beliefs: tuple[Symbol, ...] | None
+    refused: str = ""
 
     def part(self, name: str) -> Any:
+        if self.deliberation is None:
+            return None
         return self.beliefs if name == "beliefs" else getattr(self.deliberation, name)
+
+
+class Engine(Protocol):
+    label: str
+    #: whether an inadmissible percept must leave the engine without a model (the compiled
+    #: program as stock clingo runs it) rather than report its violations (the engine)
+    unsatisfiable_when_inadmissible: bool
+
+    def answer(self, percept: Percept, running: Symbol | None, beliefs: bool) -> Answer: ...
+
+
+class MultiShot:
+    """The engine as a match runs it: one Deliberator, grounded once."""
+
+    def __init__(self, agent: CompiledAgent) -> None:
+        self.label = f"the ASP engine ({agent.selection.value})"
+        self.unsatisfiable_when_inadmissible = False
+        self.deliberator = Deliberator(agent)
+
+    def answer(self, percept: Percept, running: Symbol | None, beliefs: bool) -> Answer:
+        try:
+            d = self.deliberator.deliberate(percept, running, with_beliefs=beliefs)
+        except Inadmissible as exc:
+            d = exc.deliberation
+        return Answer(d, d.beliefs)
+
+
+class CompiledProgram:
+    """`bdi compile`'s program solved fresh each cycle, the percept and the running plan as
+    facts, as the stock clingo application would."""
+
+    def __init__(self, agent: CompiledAgent) -> None:
+        self.label = f"the compiled program ({agent.selection.value})"
+        self.unsatisfiable_when_inadmissible = True
+        self.text = agent.to_text()
+
+    def answer(self, percept: Percept, running: Symbol | None, beliefs: bool) -> Answer:
+        facts = "".join(f"{atom}." for atom in percept)
+        if running is not None:
+            facts += f"running({running})."
+        control = clingo.Control(logger=lambda code, message: None)
+        control.add("base", [], self.text + "\n" + facts)
+        control.ground([("base", [])])
+        found: list[tuple[list[Symbol], tuple[Symbol, ...] | None]] = []
+
+        def on_model(model: clingo.Model) -> None:
+            believed = None
+            if beliefs:
+                believed = tuple(sorted(s for s in model.symbols(atoms=True)
+                                        if not s.name.startswith(INTERNAL_PREFIX)
+                                        and s.name != RUNNING))
+            found.append((list(model.symbols(shown=True)), believed))
+
+        control.solve(on_model=on_model)
+        if not found:
+            return Answer(None, None)
+        shown, believed = found[-1]  # with optimisation, the last model is optimal
+        return Answer(read_model(shown, believed), believed)
+
+
+class Reference:
+    def __init__(self, agent: ReferenceAgent) -> None:
+        self.label = "the Prolog reference"
+        self.unsatisfiable_when_inadmissible = False
+        self.agent = agent
+
+    def answer(self, percept: Percept, running: Symbol | None, beliefs: bool) -> Answer:
+        d = self.agent.deliberate(percept, running)
+        return Answer(d, self.agent.beliefs(percept, running) if beliefs else None)
 
 
 @dataclass(frozen=True)
@@ -54,6 +149,7 @@ class Disagreement:
     engine: Answer
     reference: Answer
     parts: tuple[str, ...]
+    label: str = "the ASP engine"
 
 
 @dataclass
@@ -63,68 +159,106 @@ class Comparison:
     programs: int = 1
 
 
-def _answer_engine(deliberator: Deliberator, percept: Percept, running: Symbol | None,
-                   beliefs: bool) -> Answer:
-    d = deliberator.deliberate(percept, running, with_beliefs=beliefs)
-    return Answer(d, d.beliefs)
+def selections(choice: str) -> tuple[Selection, ...]:
+    """``aggregate``, ``optimize`` or ``both``."""
+    return tuple(Selection) if choice == "both" else (Selection(choice),)
 
 
-def _answer_reference(reference: ReferenceAgent, percept: Percept, running: Symbol | None,
-                      beliefs: bool) -> Answer:
-    d = reference.deliberate(percept, running)
-    return Answer(d, reference.beliefs(percept, running) if beliefs else None)
+def differences(engine: Answer, reference: Answer, beliefs: bool,
+                unsatisfiable_when_inadmissible: bool = False) -> tuple[str, ...]:
+    """The parts on which an engine's answer differs from the reference's. The compiled program
+    must have no model exactly when the reference finds the percept inadmissible (that is what
+    its constraints mean to stock clingo)."""
+    assert reference.deliberation is not None
+    inadmissible = bool(reference.deliberation.violations)
+    if unsatisfiable_when_inadmissible and (engine.deliberation is None or inadmissible):
+        return () if (engine.deliberation is None) == inadmissible else ("violations",)
+    if engine.deliberation is None:
+        return ("violations",)
+    parts = PARTS if beliefs else PARTS[1:]
+    return tuple(p for p in parts if engine.part(p) != reference.part(p))
 
 
-@dataclass
 class Comparator:
-    """The two engines for one agent, fed the same cycles."""
+    """The engines for one agent, fed the same cycles; the running plan each cycle starts from
+    is carried from the reference's selection (step 6)."""
 
-    agent: CompiledAgent
-    process: PrologProcess
-    beliefs: bool = True
-
-    def __post_init__(self) -> None:
-        self.deliberator = Deliberator(self.agent)
-        self.reference = self.process.load(self.agent)
+    def __init__(self, agent: CompiledAgent, process: PrologProcess, beliefs: bool = True,
+                 selection: Sequence[Selection] = tuple(Selection), compiled: bool = True,
+                 ) -> None:
+        self.agent = agent
+        self.beliefs = beliefs
+        self.engines: list[Engine] = []
+        for s in selection:
+            variant = replace(agent, selection=s)
+            self.engines.append(MultiShot(variant))
+            if compiled:
+                self.engines.append(CompiledProgram(variant))
+        self.reference = Reference(process.load(agent))
         self.result = Comparison()
+        self.next_running: Symbol | None = None
+
+    @property
+    def plans(self) -> tuple[Symbol, ...]:
+        first = self.engines[0]
+        assert isinstance(first, MultiShot)
+        return first.deliberator.plans
 
     def one(self, percept: Percept, running: Symbol | None) -> Answer:
-        """Compare one cycle; returns the engine's answer."""
+        """Compare one cycle; returns the reference's answer."""
         self.result.cycles += 1
-        ours = _answer_engine(self.deliberator, percept, running, self.beliefs)
-        theirs = _answer_reference(self.reference, percept, running, self.beliefs)
-        differ = tuple(p for p in PARTS if ours.part(p) != theirs.part(p))
-        if differ:
-            self.result.disagreements.append(Disagreement(
-                self.agent, self.result.cycles, tuple(percept), running, ours, theirs, differ))
-        return ours
+        theirs = self.reference.answer(percept, running, self.beliefs)
+        for engine in self.engines:
+            try:
+                ours = engine.answer(percept, running, self.beliefs)
+            except (UnknownRunningPlan, NoStableModel) as exc:  # the reference took it
+                ours = Answer(None, None, refused=str(exc))
+            differ = ("refused",) if ours.refused else differences(
+                ours, theirs, self.beliefs, engine.unsatisfiable_when_inadmissible)
+            if differ:
+                self.result.disagreements.append(Disagreement(
+                    self.agent, self.result.cycles, tuple(percept), running, ours, theirs,
+                    differ, engine.label))
+        return theirs
+
+    def step(self, percept: Percept) -> Answer:
+        """One cycle of a sequence: the running plan is the last cycle's selection, and the
+        selection of this one (when there is one and the percept is admissible) is the next's."""
+        answer = self.one(percept, self.next_running)
+        d = answer.deliberation
+        if d is not None and not d.violations and d.selected is not None:
+            self.next_running = d.selected.plan
+        return answer
 
     def carried(self, percepts: Iterator[Percept]) -> Comparison:
-        """Consecutive cycles, the running plan carried from the engine's selection (step 6)."""
-        running: Symbol | None = None
+        """Consecutive cycles, the running plan carried from one to the next."""
         for percept in percepts:
-            answer = self.one(percept, running)
-            selected = answer.deliberation.selected
-            if selected is not None:
-                running = selected.plan
+            self.step(percept)
         return self.result
 
     def sampled(self, cycles: int, seed: int) -> Comparison:
-        space = PerceptSpace(self.agent.program, seed)
+        admissible = PerceptSpace(self.agent.program, seed,
+                                  ground_limit=self.agent.ground_limit)
+        anything = PerceptSpace(self.agent.program, seed, admissible=False,
+                                ground_limit=self.agent.ground_limit)
+        rng = random.Random(seed)
 
         def draws() -> Iterator[Percept]:
             for _ in range(cycles):
+                space = anything if rng.random() < UNCONSTRAINED_SHARE else admissible
                 percept = space.sample()
                 if percept is None:
-                    raise BdiError.single("percept", "no percept is admissible: the constraints "
-                                          "exclude every percept")
+                    percept = anything.sample()
+                if percept is None:
+                    raise BdiError.single("percept", "no percept can be built: the sensed "
+                                                     "domains are empty")
                 yield percept
         return self.carried(draws())
 
     def exhaustive(self, limit: int) -> Comparison:
         """Every admissible percept under every running plan (and none): a proof, not a sample."""
-        plans: list[Symbol | None] = [None, *self.deliberator.plans]
-        space = PerceptSpace(self.agent.program, 0)
+        plans: list[Symbol | None] = [None, *self.plans]
+        space = PerceptSpace(self.agent.program, 0, ground_limit=self.agent.ground_limit)
         cap = max(COUNT_CAP, limit)
         count = space.count(cap)
         more = "more than " if count > cap else ""
@@ -142,18 +276,17 @@ class Comparator:
 
 
 def compare_generated(process: PrologProcess, programs: int, cycles: int, seed: int,
-                      folder: Path, beliefs: bool = True) -> Comparison:
+                      folder: Path, beliefs: bool = True,
+                      selection: Sequence[Selection] = tuple(Selection)) -> Comparison:
     """The comparison over ``programs`` random agents (seeds seed, seed+1, ...)."""
     total = Comparison(programs=programs)
     for k in range(programs):
         path = folder / f"generated-{seed + k}.lp"
         path.write_text(generate_agent(seed + k))
-        comparator = Comparator(compile_agent([str(path)]), process, beliefs)
+        comparator = Comparator(compile_agent([str(path)]), process, beliefs, selection)
         result = comparator.sampled(cycles, seed + k)
         for d in result.disagreements:
-            total.disagreements.append(Disagreement(
-                d.agent, total.cycles + d.cycle, d.percept, d.running, d.engine, d.reference,
-                d.parts))
+            total.disagreements.append(replace(d, cycle=total.cycles + d.cycle))
         total.cycles += result.cycles
     return total
 
@@ -166,9 +299,15 @@ def _facts(percept: Sequence[Symbol]) -> str:
 
 
 def _part_text(answer: Answer, part: str) -> str:
+    d = answer.deliberation
+    if answer.refused:
+        return f"(refused: {answer.refused})"
+    if d is None:
+        return "(no model: UNSATISFIABLE)"
     if part == "beliefs":
         return "" if answer.beliefs is None else f"{len(answer.beliefs)} atoms"
-    d = answer.deliberation
+    if part == "violations":
+        return ", ".join(f"constraint {v.constraint}" for v in d.violations) or "admissible"
     if part == "justified":
         return ", ".join(f"[{j.desire},{j.importance}]" for j in d.justified) or "-"
     if part == "applicable":
@@ -185,10 +324,11 @@ def text_report(result: Comparison, files: str) -> str:
     lines = []
     for d in result.disagreements:
         where = f" ({' '.join(d.agent.program.files)})" if result.programs > 1 else ""
-        lines.append(f"cycle {d.cycle}{where}: the engines disagree on {', '.join(d.parts)}")
+        lines.append(f"cycle {d.cycle}{where}: {d.label} and the reference disagree on "
+                     f"{', '.join(d.parts)}")
         lines.append(f"  percept: {_facts(d.percept)}")
         lines.append(f"  running: {d.running if d.running is not None else 'none'}")
-        lines.append(f"  {'':<12} {'ASP engine':<50} Prolog reference")
+        lines.append(f"  {'':<12} {d.label:<50} the Prolog reference")
         for part in PARTS:
             mark = "*" if part in d.parts else " "
             ours, theirs = _part_text(d.engine, part), _part_text(d.reference, part)
@@ -206,9 +346,13 @@ def text_report(result: Comparison, files: str) -> str:
 
 
 def _answer_json(agent: CompiledAgent, answer: Answer) -> dict[str, Any]:
-    out = deliberation_json(agent.program, answer.deliberation)
-    out["reactions"] = [{"plan": str(r.plan), "rule": r.rule}
-                        for r in answer.deliberation.reactions]
+    d = answer.deliberation
+    if d is None:
+        return {"model": None}
+    out = deliberation_json(agent.program, d)
+    out["reactions"] = [{"plan": str(r.plan), "rule": r.rule} for r in d.reactions]
+    out["violations"] = [{"constraint": v.constraint, "bindings": [str(b) for b in v.bindings]}
+                         for v in d.violations]
     if answer.beliefs is not None:
         out["beliefs"] = [str(b) for b in answer.beliefs]
     return out
@@ -224,6 +368,7 @@ def json_report(result: Comparison) -> dict[str, Any]:
             "running": None if d.running is None else str(d.running),
             "parts": list(d.parts),
             "agent": list(d.agent.program.files),
+            "engine_label": d.label,
             "engine": _answer_json(d.agent, d.engine),
             "reference": _answer_json(d.agent, d.reference),
         } for d in result.disagreements],

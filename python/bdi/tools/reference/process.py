@@ -25,7 +25,7 @@ import clingo
 
 from ... import paths
 from ...compiler import CompiledAgent
-from ...engine import Applicable, Deliberation, Justified, Reaction, Selected
+from ...engine import Applicable, Deliberation, Justified, Reaction, Selected, Violation
 from ...errors import BdiError
 from ...language.sources import regular_file
 from ...language.syntax import INTERNAL_PREFIX, RUNNING
@@ -188,7 +188,7 @@ class ReferenceAgent:
         answer = self.process.request(
             f"cycle({self.module}, {_percept_term(percept)}, {_running_term(running)}).")
         result = clingo.parse_term(answer)
-        jd, ai, reactions, selected, micros = result.arguments
+        jd, ai, reactions, selected, violated, micros = result.arguments
         self.last_micros = micros.number
         justified = sorted((Justified(j.arguments[0], j.arguments[1].number)
                             for j in jd.arguments), key=lambda j: (str(j.desire), j.importance))
@@ -202,7 +202,11 @@ class ReferenceAgent:
             plan, imp, rule = selected.arguments
             importance = imp.number if imp.type == clingo.SymbolType.Number else None
             chosen = Selected(plan, importance, rule.number)
-        return Deliberation(tuple(justified), tuple(applicable), tuple(reacts), chosen)
+        violations = sorted((Violation(v.arguments[0].number, tuple(v.arguments[1].arguments))
+                             for v in violated.arguments),
+                            key=lambda v: (v.constraint, v.bindings))
+        return Deliberation(tuple(justified), tuple(applicable), tuple(reacts), chosen,
+                            tuple(violations))
 
     def beliefs(self, percept: Iterable[clingo.Symbol],
                 running: clingo.Symbol | None) -> tuple[clingo.Symbol, ...]:

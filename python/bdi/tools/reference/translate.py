@@ -33,6 +33,7 @@ from ...language.syntax import (
     RUNNING,
     Signature,
     body_atoms,
+    global_variables,
     location_of,
     term_signatures,
     variables_in,
@@ -442,7 +443,7 @@ def translate(agent: CompiledAgent) -> str:
         used |= {u.signature for u in body_atoms(node.body) if u.signature[0] != RUNNING}
     dynamic = sorted(sensed | (used - defined))
     fixed_dynamic = ["'#running'/1", "'#desire_rule'/3", "'#intention_rule'/3",
-                     "'#reaction_rule'/2"]
+                     "'#reaction_rule'/2", "'#violated'/2"]
     out.append(":- import(reference:'#cmp'/3), import(reference:'#eval'/2), "
                "import(reference:'#interval'/3), import(reference:'#aggregate'/3).")
     out.append(f":- dynamic {', '.join(fixed_dynamic)}.")
@@ -450,7 +451,8 @@ def translate(agent: CompiledAgent) -> str:
         out.append(f":- dynamic {predicate(name)}/{arity}.")
     for name, arity in sorted(defined):
         out.append(f":- discontiguous {predicate(name)}/{arity}.")
-    out.append(":- discontiguous '#desire_rule'/3, '#intention_rule'/3, '#reaction_rule'/2.")
+    out.append(":- discontiguous '#desire_rule'/3, '#intention_rule'/3, '#reaction_rule'/2, "
+               "'#violated'/2.")
     for name, arity in sorted(graph.recursive()):
         out.append(f":- table {predicate(name)}/{arity}.")
     for name, arity in sorted(sensed):
@@ -467,6 +469,13 @@ def translate(agent: CompiledAgent) -> str:
             raise _unsupported(rule.node, "a pool in a rule head")
         args = head.arguments if head.ast_type == ast.ASTType.Function else []
         out.append(_translate_rule(rule.node, predicate(sigs[0][0]), args, constants))
+    out.append("% admissible-perception constraints")
+    for c in program.constraints:
+        loc = c.node.location
+        bindings = ast.Function(loc, "", [ast.Variable(loc, name)
+                                          for name in global_variables(c.node.body)], 0)
+        out.append(_translate_rule(c.node, "'#violated'", [bindings], constants,
+                                   before=[str(c.index)]))
     out.append("% desire rules (Def. 3)")
     for d in program.desires:
         out.append(_translate_rule(d.node, "'#desire_rule'", [d.desire], constants,
