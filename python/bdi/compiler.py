@@ -17,6 +17,7 @@ checker and ``bdi explain`` alike.
 
 from __future__ import annotations
 
+import hashlib
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from enum import StrEnum
@@ -25,7 +26,7 @@ from pathlib import Path
 import clingo
 from clingo import ast
 
-from . import paths
+from . import __version__, paths
 from .language import AgentProgram, read_agent
 from .language.sources import includes_of
 from .language.syntax import global_variables, location_of, variables_in
@@ -108,6 +109,15 @@ def load_encoding(control: clingo.Control, selection: Selection = DEFAULT_SELECT
         control.add("base", [], override)
     for path in extra_files:
         control.load(str(path))
+
+
+def engine_fingerprint() -> dict[str, str]:
+    """What decides how an agent is deliberated besides its own files: this package's version,
+    clingo's, and the content of the encoding (every file bdi.lp includes)."""
+    digest = hashlib.sha256()
+    for path in sorted(paths.ENGINE_ENTRY.parent.glob("*.lp")):
+        digest.update(path.name.encode() + b"\0" + path.read_bytes())
+    return {"bdi": __version__, "clingo": clingo.__version__, "encoding": digest.hexdigest()}
 
 
 def _inline(path: Path) -> list[str]:

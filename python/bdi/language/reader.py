@@ -20,8 +20,10 @@ from __future__ import annotations
 import os
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import clingo
+import clingo.script
 from clingo import ast
 
 from ..errors import BdiError, Diagnostic, Location, Severity, error, parse_clingo_message, warning
@@ -34,7 +36,7 @@ from .rules import (
     IntentionRule,
     SensedDeclaration,
 )
-from .sources import check_sources
+from .sources import check_sources, code_only
 from .strata import stratification, strongly_connected
 from .syntax import (
     DESIRE,
@@ -62,6 +64,8 @@ class ParsedFiles:
 
     statements: list[ast.AST] = field(default_factory=list)
     diagnostics: list[Diagnostic] = field(default_factory=list)
+    #: every file read (the given ones and their includes), in the order they are read
+    sources: list[str] = field(default_factory=list)
 
     @property
     def errors(self) -> list[Diagnostic]:
@@ -71,8 +75,7 @@ class ParsedFiles:
 def parse_files(files: Sequence[str], allow_empty: bool = False) -> ParsedFiles:
     """Parse files (and their includes) with clingo's parser; its messages become diagnostics.
     An empty file is refused unless allowed (an empty percept is a percept)."""
-    check_sources(files, allow_empty)
-    result = ParsedFiles()
+    result = ParsedFiles(sources=check_sources(files, allow_empty))
 
     def on_message(code: clingo.MessageCode, message: str) -> None:
         msg = parse_clingo_message(message)
@@ -81,6 +84,8 @@ def parse_files(files: Sequence[str], allow_empty: bool = False) -> ParsedFiles:
             return
         if msg.severity == "error":
             text = msg.text + (f": {msg.detail}" if msg.detail else "")
+            if msg.location is not None and "unexpected" in msg.text:
+                text += missing_period(msg.location)
             result.diagnostics.append(error("syntax", text, msg.location))
         else:
             result.diagnostics.append(warning("syntax", msg.text, msg.location))
@@ -104,6 +109,27 @@ def parse_files(files: Sequence[str], allow_empty: bool = False) -> ParsedFiles:
                 now.add(key)
         read |= now
     return result
+
+
+def missing_period(where: Location) -> str:
+    """A hint for clingo's "unexpected" at the start of a statement: the statement before it
+    may lack its final period (clingo can only see that once the next one starts)."""
+    try:
+        text = Path(where.path).read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        return ""
+    lines = text.split("\n")
+    if where.line > len(lines):
+        return ""
+    offset = sum(len(line) + 1 for line in lines[: where.line - 1]) + where.column - 1
+    try:
+        before = code_only(where.path, text[:offset]).rstrip()
+    except BdiError:  # the error is inside a string or a comment
+        return ""
+    if not before or before.endswith("."):
+        return ""
+    line = before.count("\n") + 1
+    return f" (the statement that ends at line {line} may lack its final period)"
 
 
 # --------------------------------------------------------------------------- classification
@@ -189,7 +215,11 @@ class _Classifier:
                     "refused unless --allow-scripts is given",
                     where,
                 )
+            elif stmt.name != "python":
+                self.err("script", f"#script ({stmt.name}): this clingo runs Python scripts "
+                                   "only (it was built without Lua)", where)
             else:
+                enable_python_scripts()
                 self.program.directives.append(stmt)
             return
         if t == ast.ASTType.Definition:
@@ -480,6 +510,12 @@ class _Classifier:
         return program
 
 
+def enable_python_scripts() -> None:
+    """Let clingo run ``#script (python)`` blocks: the library, unlike the clingo application,
+    needs it asked for (once per process); only agents read with --allow-scripts do."""
+    clingo.script.enable_python()
+
+
 def _variable_depths(term: ast.AST, arithmetic_is_deep: bool = False) -> dict[str, list[int]]:
     """Each variable of a term and the depths it occurs at (0: the term itself). With
     ``arithmetic_is_deep``, a variable inside arithmetic counts as infinitely deep."""
@@ -531,6 +567,7 @@ def read_agent(files: Sequence[str], allow_scripts: bool = False) -> AgentProgra
     if parsed.errors:
         raise BdiError(parsed.errors)
     classifier = _Classifier(files, allow_scripts, parsed.statements)
+    classifier.program.sources = tuple(parsed.sources)
     classifier.program.diagnostics[:0] = parsed.diagnostics
     for stmt in parsed.statements:
         classifier.statement(stmt)

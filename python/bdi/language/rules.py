@@ -95,6 +95,8 @@ class AgentProgram:
     intentions: list[IntentionRule] = field(default_factory=list)
     directives: list[ast.AST] = field(default_factory=list)  # #const, #defined, #script
     diagnostics: list[Diagnostic] = field(default_factory=list)
+    #: every file read: the given ones and what they include, in the order they were read
+    sources: tuple[str, ...] = ()
 
     @property
     def errors(self) -> list[Diagnostic]:

@@ -8,6 +8,7 @@ through others) as bad input, each with the location of the offending ``#include
 
 from __future__ import annotations
 
+import hashlib
 import os
 import re
 import stat
@@ -27,7 +28,7 @@ class Include:
 _INCLUDE = re.compile(r'#include\s*(?:"((?:[^"\\]|\\.)*)"|<([^>]*)>)\s*\.')
 
 
-def _code_only(path: str, text: str) -> str:
+def code_only(path: str, text: str) -> str:
     """Blank out comments and strings (keeping offsets and newlines) so directives can be found.
 
     A string that does not end on its line, or a block comment that never ends, is refused
@@ -188,7 +189,7 @@ def lexical_problems(path: str, text: str, allow_empty: bool = False) -> None:
     ASCII in code (clingo's names are ASCII; strings and comments may hold any), an integer
     literal clingo would wrap (decimal, hexadecimal, octal or binary), a term nested deeper than
     MAX_DEPTH, and (unless allowed) a file that holds no statement at all."""
-    code = _code_only(path, text)
+    code = code_only(path, text)
     for offset, c in enumerate(code):
         if ord(c) > 127:
             raise BdiError.single(
@@ -207,7 +208,7 @@ def lexical_problems(path: str, text: str, allow_empty: bool = False) -> None:
 
 
 def includes_of(path: str, text: str) -> list[Include]:
-    code = _code_only(path, text)
+    code = code_only(path, text)
     found: list[Include] = []
     for match in _INCLUDE.finditer(code):
         line, column = _position(text, match.start())
@@ -230,12 +231,14 @@ def resolve_include(including: str, target: str) -> str:
     return os.path.normpath(beside) if os.path.dirname(including) else target
 
 
-def check_sources(files: Sequence[str], allow_empty: bool = False) -> None:
-    """Raise BdiError unless every file and everything it includes can be read, without cycles,
-    and passes ``lexical_problems``."""
+def check_sources(files: Sequence[str], allow_empty: bool = False) -> list[str]:
+    """Every file read, the given ones and everything they include, in the order they are
+    read; raise BdiError unless each can be read, without cycles, and passes
+    ``lexical_problems``."""
     if not files:
         raise BdiError.single("read", "no agent file given")
     finished: set[str] = set()
+    read: list[str] = []
 
     def visit(path: str, stack: list[tuple[str, Location | None]], at: Location | None) -> None:
         key = os.path.realpath(path)
@@ -246,6 +249,7 @@ def check_sources(files: Sequence[str], allow_empty: bool = False) -> None:
             return
         text = read_text(path, at)
         lexical_problems(path, text, allow_empty)
+        read.append(path)
         stack.append((path, at))
         for inc in includes_of(path, text):
             visit(resolve_include(path, inc.target), stack, inc.location)
@@ -254,3 +258,13 @@ def check_sources(files: Sequence[str], allow_empty: bool = False) -> None:
 
     for f in files:
         visit(f, [], None)
+    return read
+
+
+def content_hash(path: str) -> str:
+    """The SHA-256 of a file's bytes, as traces record the rule files they were played with
+    (``missing`` for a file that cannot be read)."""
+    try:
+        return hashlib.sha256(regular_file(path).read_bytes()).hexdigest()
+    except BdiError:
+        return "missing"

@@ -24,18 +24,19 @@ from soccersim.packets import VisionPacket
 from soccersim.referee import Event
 from soccersim.world import WorldState
 
-from ..compiler import DEFAULT_GROUND_LIMIT, CompiledAgent, compile_agent
+from ..compiler import DEFAULT_GROUND_LIMIT, CompiledAgent, compile_agent, engine_fingerprint
 from ..engine import SolveWatchdog
 from ..engine.budget import Budget, ConflictBudget, WallClockBudget
 from ..executive.agent import RobotAgent, Step
 from ..executive.pacing import CommandPacer
 from ..executive.sensorial import SensorialConfig, TeamView
 from ..latency import summarize
+from ..progress import bar
 from ..symbols import SymbolText
 from .faults import Faults, StallFault
 from .summary import AgentSummary, MatchResult
 from .teams import relative, team_roles
-from .trace import TraceWriter, step_record
+from .trace import TraceWriter, source_hashes, step_record
 
 if TYPE_CHECKING:
     from .recording import Recorder
@@ -211,15 +212,24 @@ class Match:
             self.intended[agent.name][rule.desire_name] += 1
 
     # -- the whole match
-    def run(self, trace: Path | None = None, recorder: Recorder | None = None) -> MatchResult:
-        """Play to the end. A recorder (bdi.match.recording) is called only when one is given."""
+    def run(self, trace: Path | None = None, recorder: Recorder | None = None,
+            progress: bool = False) -> MatchResult:
+        """Play to the end. A recorder (bdi.match.recording) is called only when one is given;
+        with ``progress``, a bar on standard error (when it is a terminal) counts the
+        simulated seconds."""
         writer = TraceWriter(trace, self.trace_header()) if trace else None
         self.keep_records = writer is not None or recorder is not None
         sim = self.sim
+        o = self.options
+        meter = bar(o.halves * o.half_seconds, f"{o.blue} v {o.yellow}, seed {o.seed}",
+                    unit="s", quiet=not progress)
         start = time.perf_counter()
         try:
             while not sim.finished:
                 report = self.step()
+                meter.update(self.config.frame_time)
+                if report.events:
+                    meter.set_postfix_str("{blue}-{yellow}".format(**sim.score), refresh=False)
                 if writer:
                     for record in report.records:
                         writer.write(record)
@@ -230,6 +240,7 @@ class Match:
                     if lag > 0:
                         time.sleep(lag)
         finally:
+            meter.close()
             self.close()
             if writer:
                 writer.close()
@@ -238,12 +249,16 @@ class Match:
         return self.result(time.perf_counter() - start)
 
     def trace_header(self) -> dict[str, Any]:
-        """The first line of a trace: what was played, and each agent's rule files."""
+        """The first line of a trace: what was played, each agent's rule files, and the content
+        of every file they read and of the engine (so that `bdi explain` can tell whether the
+        files on disk are still those the match was played with)."""
         o = self.options
         files = {a.name: list(a.agent.program.files) for a in self.agents}
         return {"trace": "bdi match", "blue": o.blue, "yellow": o.yellow, "seed": o.seed,
                 "halves": o.halves, "half_seconds": o.half_seconds, "players": o.players,
-                "faults": o.faults.describe(), "agents": files}
+                "faults": o.faults.describe(), "agents": files,
+                "sources": {a.name: source_hashes(a.agent.program) for a in self.agents},
+                "engine": engine_fingerprint()}
 
     def result(self, wall: float) -> MatchResult:
         sim = self.sim
@@ -273,8 +288,9 @@ class Match:
 
 
 def play(options: MatchOptions, trace: Path | None = None, record: Path | None = None,
-         viewer: bool = False) -> MatchResult:
-    """Play a whole match; ``record`` writes a rerun recording (and ``viewer`` streams it)."""
+         viewer: bool = False, progress: bool = False) -> MatchResult:
+    """Play a whole match; ``record`` writes a rerun recording (and ``viewer`` streams it);
+    ``progress`` shows a progress bar on a terminal."""
     match = Match(options)
     recorder = None
     if record is not None:
@@ -283,4 +299,4 @@ def play(options: MatchOptions, trace: Path | None = None, record: Path | None =
         recorder = Recorder(record, match.config, list(match.names),
                             recording_id(options.blue, options.yellow, options.seed),
                             viewer=viewer, flush_frames=30 if options.realtime else 300)
-    return match.run(trace, recorder)
+    return match.run(trace, recorder, progress)

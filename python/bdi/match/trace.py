@@ -26,7 +26,7 @@ from ..engine import Cycle, Deliberation
 from ..errors import BdiError
 from ..executive.agent import Step
 from ..language import AgentProgram
-from ..language.sources import regular_file
+from ..language.sources import content_hash, regular_file
 
 Text = Callable[[clingo.Symbol], str]
 
@@ -94,6 +94,11 @@ def step_record(frame: int, time: float, agent: str, program: AgentProgram, step
     if step.problem:
         record["problem"] = step.problem
     return record
+
+
+def source_hashes(program: AgentProgram) -> dict[str, str]:
+    """Each file an agent was read from (includes too) and the SHA-256 of its content."""
+    return {path: content_hash(path) for path in program.sources}
 
 
 class TraceWriter:

@@ -21,11 +21,15 @@ from typing import Any
 import clingo
 from clingo import ast
 
-from ..compiler import CompiledAgent, compile_agent
+from ..compiler import CompiledAgent, compile_agent, engine_fingerprint
+from ..engine import Deliberator, PerceptError
 from ..engine.ground import ground
+from ..errors import BdiError
 from ..language import IntentionRule
+from ..language.sources import content_hash
 from ..language.syntax import parse_term, variables_in
 from ..match.trace import find_cycle
+from .percepts import explain_percept_error
 
 Symbol = clingo.Symbol
 
@@ -243,7 +247,63 @@ def _rule_verdict(r: IntentionRule, win: IntentionRule | None, top: int | None,
 
 
 def explain_trace(path: Path, agent: str, cycle: int) -> str:
+    """Why ``agent`` did what it did at ``cycle`` of a trace: from the rule files the match was
+    played with, which must still be on disk as they were (their content hashes are in the
+    trace's header)."""
     header, record = find_cycle(path, agent, cycle)
     files = header["agents"][agent]
+    note = unchanged(path, header, agent)
     compiled = compile_agent(files)
-    return explain_text(compiled, record)
+    text = explain_problem(compiled, record) if record.get("problem") else \
+        explain_text(compiled, record)
+    return f"{note}\n{text}" if note else text
+
+
+def unchanged(path: Path, header: dict[str, Any], agent: str) -> str:
+    """Refuse (BdiError) to explain from rule files, or an engine, that differ from those the
+    trace was played with; a note when the trace is too old to say."""
+    recorded = header.get("sources", {}).get(agent)
+    if not isinstance(recorded, dict):
+        return ("note: this trace does not record the content of its rule files; the cycle is "
+                "explained from the files as they are now")
+    changed = [f"{file} (played with sha256 {digest[:12]}..., now "
+               f"{'missing' if (now := content_hash(file)) == 'missing' else now[:12] + '...'})"
+               for file, digest in recorded.items() if content_hash(file) != digest]
+    engine = header.get("engine")
+    if isinstance(engine, dict) and engine != engine_fingerprint():
+        changed.append("the engine's encoding or version (asp/engine/, clingo)")
+    if changed:
+        raise BdiError.single(
+            "trace", f"{path}: {agent} was played with other rules than those on disk now: "
+                     + "; ".join(changed) + ". bdi explain needs the files the match was "
+                     "played with (check them out, or play the match again)")
+    return ""
+
+
+def explain_problem(agent: CompiledAgent, record: dict[str, Any]) -> str:
+    """A cycle that did not deliberate (an overrun, a percept refused): what happened."""
+    problem = str(record["problem"])
+    was = record.get("was_running")
+    head = [f"{record['agent']}, cycle {record['cycle']} (frame {record['frame']}, "
+            f"{record['time']:.2f} s)",
+            "percept: " + " ".join(f"{a}." for a in record["percept"]),
+            f"running plan at the start of the cycle: {was or 'none'}", ""]
+    kept = (f"the running plan {was} went on" if was else "no plan ran, and none was started")
+    if problem.startswith("overrun"):
+        what = (f"The deliberation overran its budget ({problem.split('budget of ')[-1]}): "
+                "its answer was not used, nothing was selected, and " + kept + ".")
+    elif problem.startswith(("inadmissible", "bad percept")):
+        percept = [parse_term(str(a), "an atom of the trace's percept")
+                   for a in record["percept"]]
+        running = parse_term(str(was), "the trace's running plan") if was else None
+        reasons = ""
+        try:
+            Deliberator(agent).deliberate(percept, running)
+        except PerceptError as exc:
+            reasons = "\n".join("  " + d.message for d in
+                                 explain_percept_error(exc, agent.program, None).diagnostics)
+        what = ("The percept was refused, so the cycle was not run and " + kept + ":\n"
+                + (reasons or f"  {problem}"))
+    else:
+        what = f"The cycle had a problem ({problem}); " + kept + "."
+    return "\n".join([*head, what])

@@ -207,7 +207,7 @@ def scratch_copy(folder: Path) -> Path:
     """The parts of the project a comparison and the semantic tests read."""
     root = folder / "project"
     for part in ("asp", "python", "sim", "specs", "tests"):
-        shutil.copytree(paths.ROOT / part, root / part,
+        shutil.copytree(paths.ROOT / part, root / part, symlinks=True,
                         ignore=shutil.ignore_patterns("__pycache__", "*.egg-info"))
     shutil.copy(paths.ROOT / "pyproject.toml", root / "pyproject.toml")
     return root

@@ -38,6 +38,7 @@ from ...engine.solve import read_model
 from ...errors import BdiError
 from ...language.syntax import INTERNAL_PREFIX, RUNNING
 from ...match.trace import deliberation_json
+from ...progress import over
 from ..generate import generate_agent
 from ..space import PerceptSpace
 from .process import PrologProcess, ReferenceAgent
@@ -236,7 +237,7 @@ class Comparator:
             self.step(percept)
         return self.result
 
-    def sampled(self, cycles: int, seed: int) -> Comparison:
+    def sampled(self, cycles: int, seed: int, progress: bool = False) -> Comparison:
         admissible = PerceptSpace(self.agent.program, seed,
                                   ground_limit=self.agent.ground_limit)
         anything = PerceptSpace(self.agent.program, seed, admissible=False,
@@ -253,9 +254,9 @@ class Comparator:
                     raise BdiError.single("percept", "no percept can be built: the sensed "
                                                      "domains are empty")
                 yield percept
-        return self.carried(draws())
+        return self.carried(over(draws(), "cycles", total=cycles, quiet=not progress))
 
-    def exhaustive(self, limit: int) -> Comparison:
+    def exhaustive(self, limit: int, progress: bool = False) -> Comparison:
         """Every admissible percept under every running plan (and none): a proof, not a sample."""
         plans: list[Symbol | None] = [None, *self.plans]
         space = PerceptSpace(self.agent.program, 0, ground_limit=self.agent.ground_limit)
@@ -269,7 +270,7 @@ class Comparator:
                 "limit", f"--exhaustive would run {more}{total:,} cycles ({more}{count:,} "
                 f"admissible percepts, each under {len(plans)} running plans counting none), "
                 f"above the limit of {limit:,}; raise it with --limit")
-        for percept in space.enumerate():
+        for percept in over(space.enumerate(), "percepts", total=count, quiet=not progress):
             for running in plans:
                 self.one(percept, running)
         return self.result
@@ -277,10 +278,11 @@ class Comparator:
 
 def compare_generated(process: PrologProcess, programs: int, cycles: int, seed: int,
                       folder: Path, beliefs: bool = True,
-                      selection: Sequence[Selection] = tuple(Selection)) -> Comparison:
+                      selection: Sequence[Selection] = tuple(Selection),
+                      progress: bool = False) -> Comparison:
     """The comparison over ``programs`` random agents (seeds seed, seed+1, ...)."""
     total = Comparison(programs=programs)
-    for k in range(programs):
+    for k in over(range(programs), "generated agents", quiet=not progress):
         path = folder / f"generated-{seed + k}.lp"
         path.write_text(generate_agent(seed + k))
         comparator = Comparator(compile_agent([str(path)]), process, beliefs, selection)
