@@ -8,7 +8,11 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: setup test check match compare mutants bench soak lint clean
+.PHONY: help setup test check match compare mutants bench soak lint clean
+
+## help: list every target, one line each
+help:
+	@grep -E '^## [a-z]+:' $(MAKEFILE_LIST) | sed -E 's/^## ([a-z]+): /  make \1\t/' | expand -t 18
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -30,39 +34,42 @@ setup: $(STAMP) swipl-installed
 test: setup check
 	$(BIN)/python -m pytest
 
-## check: `bdi check` on every agent shipped in asp/ (errors fail; warnings are explained
-## in the agents' comments)
+## check: bdi check on every agent shipped in asp/ (part of make test)
+# errors fail; warnings are explained in the agents' comments
 check: setup
 	@for agent in $$($(BIN)/python -m bdi.paths agents); do \
 	  echo "bdi check $$agent"; $(BIN)/bdi check $$agent || exit $$?; \
 	done
 
-## match: one full default match, headless: the paper's team (blue) against the baseline
-## (yellow), seed 0, two halves of five minutes; the trace goes to a new folder under runs/
-RUN := runs/$(shell date +%Y%m%d-%H%M%S)-paper-vs-baseline-seed0
+## match: one full match, paper vs baseline, seed 0 (SEED=N for another), into runs/
+# headless, two halves of five simulated minutes; trace, recording and summary in the folder
+SEED ?= 0
+RUN := runs/$(shell date +%Y%m%d-%H%M%S)-paper-vs-baseline-seed$(SEED)
 match: setup
-	$(BIN)/bdi match --blue paper --yellow baseline --seed 0 --out $(RUN)
+	$(BIN)/bdi match --blue paper --yellow baseline --seed $(SEED) --out $(RUN)
 
-## compare: the ASP engine against the Prolog reference: every shipped agent over 1000
-## sampled cycles, and 500 generated agents over 10 cycles each
+## compare: the engine against the Prolog reference, shipped and 500 generated agents
+# every shipped agent over 1000 sampled cycles, 500 generated agents over 10 cycles each;
+# both selection encodings, multi-shot and compiled
 compare: setup
 	@for agent in $$($(BIN)/python -m bdi.paths agents); do \
 	  $(BIN)/bdi compare $$agent --cycles 1000 || exit $$?; \
 	done
 	$(BIN)/bdi compare --generated 500 --cycles 10
 
-## mutants: mutation testing of the comparison: each single-point change to the semantics
-## (reference, encoding, multi-shot engine) in a scratch copy, then bdi compare --generated
+## mutants: mutation testing: does bdi compare catch each wrong semantics? (12 min)
+# each single-point change (reference, encoding, multi-shot engine) in a scratch copy,
+# then bdi compare --generated and the semantic tests
 mutants: setup
 	$(BIN)/python -m bdi.tools.mutants --tests --out bench/mutants.json
 
-## bench: every benchmark in one run (deliberation latency against the Prolog reference,
-## scaling, stability, world and match speed); one table, and bench/results.json
+## bench: every benchmark in one run; one table, and bench/results.json
+# deliberation latency against the Prolog reference, scaling, stability, world and match speed
 bench: setup
 	$(BIN)/python -m bdi.bench --out bench/results.json
 
-## soak: the reliability runs in full: the bad-input properties with 1,000 random files,
-## 200 seeded matches under mixed faults, byte-identical traces per seed, a one-hour match
+## soak: the reliability runs: 1,000 random bad files, 200 fault matches, a one-hour match
+# byte-identical traces per seed, idle and under load
 soak: setup
 	BDI_HYPOTHESIS_PROFILE=soak $(BIN)/python -m pytest -q tests/test_bad_input.py
 	$(BIN)/python -m bdi.soak --matches 200 --half-seconds 10 --long-seconds 3600 \

@@ -70,7 +70,7 @@ def test_each_code_has_a_fixture_that_triggers_exactly_it(write, name, fixture, 
 def test_idle_percept(write) -> None:
     path = write("#external u.\ndesire(d, 1) :- u.\nintention(d, shoot) :- u.\n")
     (finding,) = check_agent([path])
-    assert _found([finding]) == [("idle-percept", 1, 1)]
+    assert _found([finding]) == [("idle-percept", 3, 1)]  # at the first intention rule
     assert finding.witness is not None and finding.witness.percept == ()
     verify_witness(path, finding)
 

@@ -56,8 +56,8 @@ def test_reactive_rule_fires_with_the_ball_in_our_penalty_area() -> None:
 
 
 def test_bdi_decide_prints_example_7(bdi) -> None:
-    third = f"{PAPER}:{line_of(PAPER, 'intention(attack, goto(Zone, Dir))')}"
-    fourth = f"{PAPER}:{line_of(PAPER, 'intention(defend, goto(Zone, Dir))')}"
+    third = f"{PAPER}:{line_of(PAPER, 'intention(attack, goto(Zone, Dir))')}:1"
+    fourth = f"{PAPER}:{line_of(PAPER, 'intention(defend, goto(Zone, Dir))')}:1"
     run = bdi("decide", PAPER, "--percept", EXAMPLE1)
     assert run.code == 0, run.err
     (line,) = run.out.splitlines()

@@ -33,6 +33,7 @@ def test_recording_holds_the_field_and_every_mind(played: tuple[Path, Path]) -> 
     rows: Counter[str] = Counter()
     static: set[str] = set()
     timelines: dict[str, set[str]] = {}
+    minds: list[str] = []
     for chunk in reader.stream():
         path = str(chunk.entity_path)
         if chunk.is_static:
@@ -40,20 +41,32 @@ def test_recording_holds_the_field_and_every_mind(played: tuple[Path, Path]) -> 
             continue
         rows[path] += chunk.num_rows
         timelines.setdefault(path, set()).update(chunk.timeline_names)
-    assert "/field/lines" in static
+        if path == "/minds/blue/1/mind":
+            minds += [str(t) for t in chunk.to_record_batch().column("TextDocument:text")]
+    # the field's markings and, apart, the sensorial sub-layer's zones; how to read a mind
+    assert {"/field/lines", "/field/zones", "/guide"} <= static
     for team in ("blue", "yellow"):
         for n in range(4):
             robot = f"/field/robots/{team}/{n}"
             assert rows[robot] == 2 * FRAMES  # its outline and its mind as hover data
             assert rows[robot + "/trail"] == FRAMES
-            assert rows[f"/minds/{team}/{n}"] == FRAMES  # one text log line per cycle
+            assert rows[f"/field/labels/{team}/{n}"] == FRAMES
+            assert rows[f"/minds/{team}/{n}/mind"] == FRAMES  # the whole mind, every cycle
+            assert rows[f"/minds/{team}/{n}/log/decision"] == FRAMES
+            assert rows[f"/minds/{team}/{n}/log/desires"] == FRAMES
             assert rows[f"/latency/{team}/{n}"] == FRAMES
+            assert f"/latency/{team}/{n}" in static  # the series' name: "team/n"
             assert 0 < rows[f"/field/vision/robots/{team}/{n}"] <= FRAMES  # misses and drops
     assert rows["/field/ball"] == FRAMES
-    assert any(p.startswith("/importance/blue/1/") for p in rows)
+    importance = [p for p in rows if p.startswith("/importance/blue/1/")]
+    assert importance and all(p in static for p in importance)  # named "blue/1 desire"
     assert rows["/events"] >= 2  # the kick-off of the second half, and half time at least
     for path, names in timelines.items():
         assert names == {"cycle", "sim_time"}, path
+    # what the robot believed: its inferences and its percept, at every cycle
+    assert len(minds) == FRAMES
+    assert all("**infers**:" in m and "**perceives**:" in m and "tied" in m for m in minds)
+    assert any("`seen(ball)`" in m.split("**perceives**")[0] for m in minds)
 
 
 def test_recording_costs_nothing_unless_asked() -> None:
@@ -88,7 +101,7 @@ def test_explain_says_why_the_plan_won(bdi, played: tuple[Path, Path]) -> None:
     assert run.code == 0, run.err
     selected = record["selected"]
     assert f"Selected {selected['plan']}" in run.out
-    assert selected["rule"].rsplit(":", 1)[0] in run.out
+    assert selected["rule"].rsplit(":", 2)[0] in run.out
     assert "+ " in run.out and "selected" in run.out
     # every rule that did not win says why
     verdicts = [line for line in run.out.splitlines() if line.startswith("  - ")]

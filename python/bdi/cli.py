@@ -1,8 +1,13 @@
-"""The ``bdi`` command line. Bad input: a located message on stderr and exit code 2."""
+"""The ``bdi`` command line. Bad input: a located message on stderr and exit code 2.
+
+Where a command reads files (agents, percepts), ``-`` stands for standard input, read once;
+messages then name it ``<stdin>``.
+"""
 
 from __future__ import annotations
 
 import argparse
+import io
 import json
 import math
 import os
@@ -10,8 +15,11 @@ import sys
 import tempfile
 from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import TextIO
 
-from . import paths
+import clingo
+
+from . import __version__, paths
 from .compiler import (
     DEFAULT_GROUND_LIMIT,
     DEFAULT_SELECTION,
@@ -21,10 +29,13 @@ from .compiler import (
 )
 from .engine import Deliberator, PerceptError
 from .errors import BdiError, Location, Severity
+from .language.sources import MAX_FILE_BYTES
 from .language.syntax import parse_term
 from .match import Faults, MatchOptions, play, summary_text
+from .match.faults import HELP as FAULTS_HELP
 from .match.loop import DEFAULT_CONFLICTS
 from .match.trace import cycle_json
+from .progress import shown
 from .tools.check import check_agent
 from .tools.check import json_report as check_json
 from .tools.check import text_report as check_text
@@ -41,6 +52,7 @@ from .tools.reference.compare import (
 from .tools.reference.process import PrologError, PrologProcess, ReferenceTimeout
 
 EXIT_OK, EXIT_FINDINGS, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
+STDIN_NAME = "<stdin>"
 
 
 class _Parser(argparse.ArgumentParser):
@@ -102,7 +114,8 @@ def _ground_limit(args: argparse.Namespace) -> int | None:
 
 
 def _add_agent_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("agent", nargs="+", metavar="AGENT.lp", help="the agent's files, in rule order")
+    p.add_argument("agent", nargs="+", metavar="AGENT.lp",
+                   help="the agent's files, in rule order ('-': standard input)")
     p.add_argument("--selection", choices=[s.value for s in Selection],
                    default=DEFAULT_SELECTION.value,
                    help=f"selection encoding (default: {DEFAULT_SELECTION.value})")
@@ -128,7 +141,8 @@ def cmd_decide(args: argparse.Namespace) -> int:
         try:
             cycle = deliberator.cycle(percept.symbols, running)
         except PerceptError as exc:
-            raise explain_percept_error(exc, agent.program, percept) from None
+            raise explain_percept_error(exc, agent.program, percept,
+                                        deliberator.sensed) from None
         running = cycle.running
         lines.append(json.dumps(cycle_json(agent.program, cycle)))
     print("\n".join(lines))
@@ -177,14 +191,15 @@ def _compare(args: argparse.Namespace, beliefs: bool) -> tuple[Comparison, str]:
         if args.generated is not None:
             with tempfile.TemporaryDirectory(prefix="bdi-generated-") as folder:
                 result = compare_generated(process, args.generated, args.cycles, args.seed,
-                                           Path(folder), beliefs, selections(args.selection))
+                                           Path(folder), beliefs, selections(args.selection),
+                                           progress=shown(args.quiet))
             label = f"generated agents (seeds {args.seed}..{args.seed + args.generated - 1})"
         else:
             agent = compile_agent(args.agent, DEFAULT_SELECTION, args.allow_scripts,
                                   _ground_limit(args))
             comparator = Comparator(agent, process, beliefs, selections(args.selection))
             if args.exhaustive:
-                result = comparator.exhaustive(args.limit)
+                result = comparator.exhaustive(args.limit, progress=shown(args.quiet))
             elif args.percepts:
                 percepts = read_percepts(args.percepts)
                 for percept in percepts:  # one sequence: the running plan is carried
@@ -194,7 +209,7 @@ def _compare(args: argparse.Namespace, beliefs: bool) -> tuple[Comparison, str]:
                         raise explain_percept_error(exc, agent.program, percept) from None
                 result = comparator.result
             else:
-                result = comparator.sampled(args.cycles, args.seed)
+                result = comparator.sampled(args.cycles, args.seed, progress=shown(args.quiet))
             label = " ".join(args.agent)
     return result, label
 
@@ -223,12 +238,17 @@ def cmd_match(args: argparse.Namespace) -> int:
                            ground_limit=_ground_limit(args))
     trace = Path(args.trace) if args.trace else None
     record = Path(args.record) if args.record else None
+    for path, option in ((trace, "--trace"), (record, "--record")):
+        if path is not None and not path.parent.is_dir():
+            raise BdiError.single("usage", f"{option} {path}: the folder {path.parent} does not "
+                                           "exist (--out DIR makes a run folder)")
     if args.out:
         out = Path(args.out)
         out.mkdir(parents=True, exist_ok=True)
         trace = trace or out / "trace.jsonl.gz"
         record = record or out / "match.rrd"
-    result = play(options, trace, record=record, viewer=args.viewer)
+    result = play(options, trace, record=record, viewer=args.viewer,
+                  progress=shown(args.quiet))
     text = summary_text(result)
     if args.out:
         (Path(args.out) / "summary.txt").write_text(text + "\n")
@@ -247,7 +267,10 @@ def cmd_match(args: argparse.Namespace) -> int:
 
 
 def cmd_explain(args: argparse.Namespace) -> int:
-    print(explain_trace(Path(args.trace), args.agent, args.cycle))
+    trace = Path(args.trace)
+    if trace.is_dir():  # a run folder of bdi match --out
+        trace = trace / "trace.jsonl.gz"
+    print(explain_trace(trace, args.agent, args.cycle))
     return EXIT_OK
 
 
@@ -256,15 +279,23 @@ def _print_warnings(warnings: Sequence[object]) -> None:
         print(w.render(), file=sys.stderr)  # type: ignore[attr-defined]
 
 
+#: each subcommand's parser, by name (for its own usage on errors)
+_SUBPARSERS: dict[str, argparse.ArgumentParser] = {}
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="bdi", description="BDI deliberation for soccer robots, in ASP.")
+    parser.add_argument("--version", action="version",
+                        version=f"bdi {__version__} (clingo {clingo.__version__})")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     p = sub.add_parser("decide", help="run deliberation cycles on percept files, print JSON lines")
     _add_agent_arguments(p)
     p.add_argument("--percept", action="append", required=True, metavar="PERCEPT.lp",
-                   help="the sensed atoms of one cycle; repeat for consecutive cycles")
-    p.add_argument("--running", metavar="TERM", help="the running plan before the first cycle")
+                   help="the sensed atoms of one cycle; repeat for consecutive cycles ('-': "
+                        "standard input)")
+    p.add_argument("--running", metavar="TERM",
+                   help="the running plan before the first cycle (default: none)")
     p.set_defaults(run=cmd_decide)
 
     p = sub.add_parser("compile", help="write the compiled program as plain ASP")
@@ -274,8 +305,10 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("check", help="prove properties of a rule base over every admissible "
                                      "percept; witnesses for what fails")
-    p.add_argument("agent", nargs="+", metavar="AGENT.lp", help="the agent's files, in rule order")
-    p.add_argument("--format", choices=["text", "json"], default="text")
+    p.add_argument("agent", nargs="+", metavar="AGENT.lp",
+                   help="the agent's files, in rule order ('-': standard input)")
+    p.add_argument("--format", choices=["text", "json"], default="text",
+                   help="the report's form (default: text)")
     p.add_argument("--plans", default=str(paths.PLAN_LIBRARY), metavar="PLANS.lp",
                    help="the plan library, plan(Name, Arity) facts "
                         "(default: asp/executive/plans.lp)")
@@ -295,10 +328,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--half-seconds", type=number(0.0, 86_400.0, low_open=True), default=300.0,
                    metavar="T", help="simulated seconds per half (default: 300)")
     p.add_argument("--players", type=int, default=4, choices=[3, 4],
-                   help="robots a side, the goalkeeper included")
-    p.add_argument("--realtime", action="store_true", help="pace the match to the wall clock")
+                   help="robots a side, the goalkeeper included (default: 4)")
+    p.add_argument("--realtime", action="store_true",
+                   help="pace the match to the wall clock (its budget is then the wall clock)")
     p.add_argument("--trace", metavar="FILE.jsonl",
-                   help="one JSON line per cycle and agent (gzip if it ends in .gz)")
+                   help="one JSON line per cycle and agent (gzip if it ends in .gz; its folder "
+                        "must exist)")
     p.add_argument("--record", metavar="FILE.rrd", help="write a rerun recording of the match")
     p.add_argument("--viewer", action="store_true",
                    help="also stream the recording to a rerun viewer (when a display exists)")
@@ -308,8 +343,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--no-reuse", action="store_true",
                    help="solve every cycle, even when percept and running plan are unchanged")
     p.add_argument("--faults", metavar="SPEC",
-                   help="inject faults, e.g. drop=0.3,miss=0.1,noise=4,delay=2,loss=0.1,"
-                        "unresponsive=blue/2@30,stall=yellow/1:0.05 (see bdi.match.faults)")
+                   help="inject faults, comma-separated NAME=VALUE (default: none): "
+                        + FAULTS_HELP.replace("%", "%%"))
     p.add_argument("--budget-conflicts", type=integer(0, 10**9), metavar="N",
                    help="the budget of one deliberation in clasp conflicts, deterministic; past "
                         f"it the running plan is kept (default in a simulated match: "
@@ -319,29 +354,34 @@ def build_parser() -> argparse.ArgumentParser:
                         "--realtime: one vision frame; 0: unbounded); how busy the machine is "
                         "then decides which cycles overrun")
     _add_ground_limit(p)
+    _add_quiet(p)
     p.set_defaults(run=cmd_match)
 
     p = sub.add_parser("explain", help="why a robot selected what it did, at one cycle of a trace")
-    p.add_argument("trace", metavar="TRACE.jsonl", help="a trace written by bdi match")
+    p.add_argument("trace", metavar="TRACE",
+                   help="a trace written by bdi match, or the run folder of bdi match --out")
     p.add_argument("--agent", required=True, metavar="ID", help="blue/0 ... yellow/3")
     p.add_argument("--cycle", required=True, type=integer(1, 10**9), metavar="N")
     p.set_defaults(run=cmd_explain)
 
     p = sub.add_parser("compare", help="run the ASP engine and the Prolog reference side by side")
-    p.add_argument("agent", nargs="*", metavar="AGENT.lp", help="the agent's files, in rule order")
+    p.add_argument("agent", nargs="*", metavar="AGENT.lp",
+                   help="the agent's files, in rule order ('-': standard input)")
     p.add_argument("--cycles", type=integer(1, 10**7), default=1000, metavar="N",
                    help="sampled cycles (per program with --generated; default 1000)")
     p.add_argument("--seed", type=integer(0, 2**31 - 1), default=0,
                    help="seed of the percept sampling (default: 0)")
     p.add_argument("--percepts", nargs="+", metavar="FILE",
-                   help="percept files as consecutive cycles, instead of sampling")
+                   help="percept files as consecutive cycles, instead of sampling ('-': "
+                        "standard input)")
     p.add_argument("--exhaustive", action="store_true",
                    help="every admissible percept under every running plan")
     p.add_argument("--limit", type=integer(1, 10**9), default=100_000, metavar="N",
                    help="most cycles --exhaustive may run (default 100000)")
     p.add_argument("--generated", type=integer(1, 10**6), metavar="N",
                    help="compare N random stratified agents instead of given files")
-    p.add_argument("--format", choices=["text", "json"], default="text")
+    p.add_argument("--format", choices=["text", "json"], default="text",
+                   help="the report's form (default: text)")
     p.add_argument("--no-beliefs", action="store_true",
                    help="do not compare the actual beliefs (Def. 2), only desires on")
     p.add_argument("--selection", choices=[*(s.value for s in Selection), "both"],
@@ -350,34 +390,91 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--reference", default=str(paths.REFERENCE_PL), metavar="FILE.pl",
                    help="the Prolog reference semantics (default: specs/reference.pl)")
     p.add_argument("--allow-scripts", action="store_true", help=argparse.SUPPRESS)
+    _add_quiet(p)
     p.add_argument("--timeout", type=number(0.0, 3600.0, low_open=True), default=5.0,
                    metavar="S", help="seconds the reference may take to answer one request "
                    "(default: 5)")
     _add_ground_limit(p)
     p.set_defaults(run=cmd_compare)
+    _SUBPARSERS.update(sub.choices)
     return parser
 
 
+def _add_quiet(p: argparse.ArgumentParser) -> None:
+    p.add_argument("-q", "--quiet", action="store_true",
+                   help="no progress on standard error (it is shown only on a terminal)")
+
+
+class _Renamed(io.TextIOBase):
+    """A text stream that writes through to another, naming standard input's temporary copy
+    as ``<stdin>``."""
+
+    def __init__(self, stream: TextIO, names: dict[str, str]) -> None:
+        self.stream, self.names = stream, names
+
+    def write(self, text: str) -> int:
+        for path, name in self.names.items():
+            text = text.replace(path, name)
+        return self.stream.write(text)
+
+    def flush(self) -> None:
+        self.stream.flush()
+
+    def isatty(self) -> bool:
+        return self.stream.isatty()
+
+
+def _standard_input(args: argparse.Namespace, folder: Path) -> dict[str, str]:
+    """Put standard input, where a file list names it ``-``, into a file of its own (read once,
+    bounded like any file); returns that file's name as messages should show it."""
+    lists = [name for name in ("agent", "percept", "percepts")
+             if "-" in (getattr(args, name, None) or [])]
+    if not lists:
+        return {}
+    if len(lists) > 1 or sum(getattr(args, n).count("-") for n in lists) > 1:
+        raise BdiError.single("usage", "standard input ('-') can be read once: give it for "
+                                       "one file only")
+    data = sys.stdin.buffer.read(MAX_FILE_BYTES + 1)
+    if len(data) > MAX_FILE_BYTES:
+        raise BdiError.single("read", f"{STDIN_NAME}: more than {MAX_FILE_BYTES:,} bytes")
+    path = folder / "stdin.lp"
+    path.write_bytes(data)
+    name = lists[0]
+    setattr(args, name, [str(path) if f == "-" else f for f in getattr(args, name)])
+    return {str(path): STDIN_NAME}
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    parser = build_parser()
+    args, extra = parser.parse_known_args(argv)
+    if extra:  # an unknown option: the subcommand's usage, not the top level's
+        _SUBPARSERS[args.command].error(f"unrecognized arguments: {' '.join(extra)}")
     run: Callable[[argparse.Namespace], int] = args.run
-    try:
-        return run(args)
-    except BdiError as exc:
-        for diagnostic in exc.diagnostics:
-            print(diagnostic.render(), file=sys.stderr)
-        return EXIT_BAD_INPUT
-    except PrologError as exc:
-        print(f"error: the Prolog reference failed: {exc}", file=sys.stderr)
-        return EXIT_INTERNAL
-    except KeyboardInterrupt:
-        return 130
-    except Exception as exc:  # an internal fault, not bad input: still no traceback by default
-        if os.environ.get("BDI_TRACEBACK"):
-            raise
-        print(f"error: internal error ({type(exc).__name__}: {exc}); "
-              "set BDI_TRACEBACK=1 to see where", file=sys.stderr)
-        return EXIT_INTERNAL
+    with tempfile.TemporaryDirectory(prefix="bdi-stdin-") as folder:
+        stdout, stderr = sys.stdout, sys.stderr
+        try:
+            names = _standard_input(args, Path(folder))
+            if names:
+                sys.stdout = _Renamed(stdout, names)
+                sys.stderr = _Renamed(stderr, names)
+            return run(args)
+        except BdiError as exc:
+            for diagnostic in exc.diagnostics:
+                print(diagnostic.render(), file=sys.stderr)
+            return EXIT_BAD_INPUT
+        except PrologError as exc:
+            print(f"error: the Prolog reference failed: {exc}", file=sys.stderr)
+            return EXIT_INTERNAL
+        except KeyboardInterrupt:
+            return 130
+        except Exception as exc:  # an internal fault, not bad input: still no traceback
+            if os.environ.get("BDI_TRACEBACK"):
+                raise
+            print(f"error: internal error ({type(exc).__name__}: {exc}); "
+                  "set BDI_TRACEBACK=1 to see where", file=sys.stderr)
+            return EXIT_INTERNAL
+        finally:
+            sys.stdout, sys.stderr = stdout, stderr
 
 
 if __name__ == "__main__":

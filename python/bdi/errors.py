@@ -35,8 +35,8 @@ class Location:
 
     @property
     def rule_ref(self) -> str:
-        """The short form used in deliberation output: ``path:line``."""
-        return f"{self.path}:{self.line}"
+        """How deliberation output names a rule: ``path:line:col``, as every message does."""
+        return str(self)
 
 
 class Severity(StrEnum):

@@ -35,6 +35,7 @@ from typing import Any
 
 from .bench.suite import rss_mib
 from .match import Faults, Match, MatchOptions, fault_counters, play
+from .progress import over, shown
 
 #: windows of the long match that are warm-up (memory and latency are compared after them)
 WARMUP_WINDOWS = 2
@@ -49,6 +50,7 @@ class SoakConfig:
     determinism_seconds: float = 10.0
     long_seconds: float = 3600.0
     window_seconds: float = 300.0
+    progress: bool = False
 
 
 def fault_match(seed: int, half_seconds: float) -> dict[str, Any]:
@@ -69,7 +71,7 @@ def run_fault_matches(config: SoakConfig) -> dict[str, Any]:
     with ProcessPoolExecutor(2) as pool:
         futures = [pool.submit(fault_match, seed, config.half_seconds)
                    for seed in range(config.matches)]
-        for seed, future in enumerate(futures):
+        for seed, future in enumerate(over(futures, "fault matches", quiet=not config.progress)):
             try:
                 one = future.result(timeout=config.timeout)
             except FutureTimeout:
@@ -189,7 +191,8 @@ def report(results: dict[str, Any]) -> tuple[str, bool]:
 
 def run(config: SoakConfig) -> dict[str, Any]:
     start = time.perf_counter()
-    results: dict[str, Any] = {"config": config.__dict__ | {
+    results: dict[str, Any] = {"config": {k: v for k, v in config.__dict__.items()
+                                          if k != "progress"} | {
         "determinism_seeds": list(config.determinism_seeds)}}
     results["fault_matches"] = run_fault_matches(config)
     results["determinism"] = run_determinism(config)
@@ -206,11 +209,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--half-seconds", type=float, default=10.0)
     parser.add_argument("--long-seconds", type=float, default=3600.0,
                         help="simulated length of the long match (0: none)")
-    parser.add_argument("--window-seconds", type=float, default=300.0)
+    parser.add_argument("--window-seconds", type=float, default=300.0,
+                        help="simulated seconds per window of the long match (300)")
+    parser.add_argument("--timeout", type=float, default=300.0,
+                        help="wall seconds a fault match may take before it counts as a hang")
     parser.add_argument("--out", default="bench/soak.json")
+    parser.add_argument("-q", "--quiet", action="store_true", help="no progress")
     args = parser.parse_args(argv)
     config = SoakConfig(matches=args.matches, half_seconds=args.half_seconds,
-                        long_seconds=args.long_seconds, window_seconds=args.window_seconds)
+                        long_seconds=args.long_seconds, window_seconds=args.window_seconds,
+                        timeout=args.timeout, progress=shown(args.quiet))
     results = run(config)
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)

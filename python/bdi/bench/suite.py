@@ -41,6 +41,7 @@ from .. import paths
 from ..compiler import CompiledAgent, Selection, compile_agent
 from ..engine import Deliberator, deliberate_fresh
 from ..latency import Latency, summarize
+from ..progress import over, shown
 from ..tools.reference.process import PrologError, PrologProcess
 from ..tools.space import PerceptSpace
 from .common import latency, synthetic_agent
@@ -150,7 +151,7 @@ def ratios(row: dict[str, Any], base: str) -> dict[str, dict[str, float]]:
 
 
 def bench_agents(config: BenchConfig, prolog: PrologProcess | None,
-                 say: Callable[[str], None]) -> dict[str, Any]:
+                 say: Callable[[str], None], quiet: bool = True) -> dict[str, Any]:
     results: dict[str, Any] = {}
     paper = compile_agent([str((paths.EXAMPLES_DIR / "paper.lp").relative_to(paths.ROOT))])
     agents: list[tuple[str, CompiledAgent, Cycles, str]] = [
@@ -160,7 +161,7 @@ def bench_agents(config: BenchConfig, prolog: PrologProcess | None,
         name = f"{path.parent.parent.name}/{path.stem}"
         rel = str(path.relative_to(paths.ROOT))
         agents.append((name, compile_agent([rel]), cycles, "percepts of a seeded match"))
-    for name, agent, cycles, source in agents:
+    for name, agent, cycles, source in over(agents, "agents", quiet=quiet):
         row = measure_variants(agent, cycles, config, prolog)
         results[name] = {"percepts": source, "variants": row,
                          "ratio_to_multishot": ratios(row, "multishot-aggregate")}
@@ -230,10 +231,10 @@ def scaling_point(rules: int, cycles: int, prolog_budget: float, with_prolog: bo
 
 
 def bench_scaling(config: BenchConfig, with_prolog: bool,
-                  say: Callable[[str], None]) -> list[dict[str, Any]]:
+                  say: Callable[[str], None], quiet: bool = True) -> list[dict[str, Any]]:
     points = []
     context = multiprocessing.get_context("spawn")
-    for size in config.sizes:
+    for size in over(config.sizes, "scaling", quiet=quiet):
         with ProcessPoolExecutor(1, mp_context=context) as pool:
             point = pool.submit(scaling_point, size, config.scaling_cycles,
                                 config.prolog_budget_s, with_prolog).result()
@@ -406,7 +407,7 @@ def team_per_frame(agents: dict[str, Any]) -> dict[str, Any]:
 
 
 def run(config: BenchConfig, with_prolog: bool = True,
-        say: Callable[[str], None] = print) -> dict[str, Any]:
+        say: Callable[[str], None] = print, quiet: bool = True) -> dict[str, Any]:
     start = time.perf_counter()
     results: dict[str, Any] = {
         "date": datetime.now(UTC).strftime("%Y-%m-%d %H:%M UTC"),
@@ -416,13 +417,13 @@ def run(config: BenchConfig, with_prolog: bool = True,
     say("agents ...")
     prolog = PrologProcess() if with_prolog else None
     try:
-        results["agents"] = bench_agents(config, prolog, say)
+        results["agents"] = bench_agents(config, prolog, say, quiet)
     finally:
         if prolog is not None:
             prolog.close()
     results["team_per_frame"] = team_per_frame(results["agents"])
     say("scaling ...")
-    results["scaling"] = bench_scaling(config, with_prolog, say)
+    results["scaling"] = bench_scaling(config, with_prolog, say, quiet)
     say("stability ...")
     results["stability"] = stability_run(config.stability_cycles)
     say("speed ...")
@@ -438,10 +439,11 @@ def main(argv: Sequence[str] | None = None) -> None:
     parser.add_argument("--quick", action="store_true", help="a tiny configuration (seconds)")
     parser.add_argument("--out", default="bench/results.json", help="where the JSON goes")
     parser.add_argument("--no-prolog", action="store_true", help="leave the reference out")
+    parser.add_argument("-q", "--quiet", action="store_true", help="no progress bars")
     args = parser.parse_args(argv)
     config = BenchConfig.quick() if args.quick else BenchConfig()
     results = run(config, with_prolog=not args.no_prolog,
-                  say=lambda s: print(s, flush=True))
+                  say=lambda s: print(s, flush=True), quiet=not shown(args.quiet))
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(results, indent=2) + "\n")

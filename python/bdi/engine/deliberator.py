@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import replace
 from types import MappingProxyType
 from typing import Any
 
@@ -44,13 +45,15 @@ class Deliberator:
     Configuration (keyword-only): ``budget``, what one cycle may cost (budget.py; None:
     unbounded; past it, Overrun), with the ``watchdog`` that interrupts a solve past a
     wall-clock deadline; ``reuse_unchanged``, skip the solve when the percept and the running
-    plan are those of the last cycle (the stable model is then the same). Grounding is bounded
-    by the agent's ``ground_limit``.
+    plan are those of the last cycle (the stable model is then the same); ``beliefs``, read the
+    actual beliefs of every cycle's model into its Deliberation (without the strict facts,
+    which never change: a recording shows them). Grounding is bounded by the agent's
+    ``ground_limit``.
     """
 
     def __init__(self, agent: CompiledAgent, *, budget: Budget | None = None,
                  watchdog: SolveWatchdog | None = None, reuse_unchanged: bool = False,
-                 ) -> None:
+                 beliefs: bool = False) -> None:
         self._agent = agent
         self._budget = budget
         self._watchdog = watchdog
@@ -62,6 +65,11 @@ class Deliberator:
             config.solve.solve_limit = str(budget.conflicts)
         #: work counted against the next solve, in the budget's unit (add_cost)
         self._extra_cost = 0
+        self._beliefs = beliefs
+        #: the atoms that are facts of the ground program (strict information): left out of
+        #: the beliefs a cycle reports with ``beliefs``
+        self._facts = frozenset(a.symbol for a in self._control.symbolic_atoms if a.is_fact) \
+            if beliefs else frozenset()
         self._warnings = tuple(warnings)
         self._sensed = sensed_literals(self._control, agent.program.sensed_signatures)
         self._plans = running_literals(self._control)
@@ -218,7 +226,10 @@ class Deliberator:
                 self._reused += 1
             else:
                 self._assign(literals)
-                deliberation, solved = self._solve(False, began), True
+                deliberation, solved = self._solve(self._beliefs, began), True
+                if self._beliefs and deliberation.beliefs is not None:
+                    deliberation = replace(deliberation, beliefs=tuple(
+                        b for b in deliberation.beliefs if b not in self._facts))
                 self._last = (literals, deliberation)
                 self._solved += 1
         finally:

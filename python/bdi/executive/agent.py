@@ -84,13 +84,13 @@ class RobotAgent:
     def __init__(self, team: str, number: int, agent: CompiledAgent, view: TeamView, *,
                  pacer: CommandPacer, reuse_unchanged: bool = True,
                  budget: Budget | None = None, watchdog: SolveWatchdog | None = None,
-                 hooks: Sequence[CycleHook] = ()) -> None:
+                 hooks: Sequence[CycleHook] = (), beliefs: bool = False) -> None:
         """``budget``: what one cycle may cost (the watchdog interrupts a solve past a
-        wall-clock one)."""
+        wall-clock one); ``beliefs``: read each cycle's actual beliefs (for a recording)."""
         self.team, self.number = team, number
         self.agent = agent
         self.deliberator = Deliberator(agent, budget=budget, watchdog=watchdog,
-                                       reuse_unchanged=reuse_unchanged)
+                                       reuse_unchanged=reuse_unchanged, beliefs=beliefs)
         self.view = view
         self.planner = PlannerManager(Context(view, number))
         self.pacer = pacer

@@ -41,6 +41,24 @@ from ..executive.agent import Deliberated, RobotAgent
 
 _ROBOT = re.compile(r"^(blue|yellow)/(\d+)$")
 
+#: the numeric faults and their accepted ranges
+LIMITS: dict[str, tuple[float, float]] = {"drop": (0.0, 0.5), "miss": (0.0, 0.5),
+                                          "noise": (1.0, 20.0), "delay": (0, 10),
+                                          "loss": (0.0, 0.2)}
+
+#: one line per fault, for --help
+HELP = (
+    "drop=P a vision frame is lost with probability P (0 to 0.5); "
+    "miss=P each object is missed in a frame with probability P (0 to 0.5); "
+    "noise=K the camera's noise times K (1 to 20); "
+    "delay=N packets arrive N more frames late (0 to 10); "
+    "loss=P a transmitted command is lost with probability P (0 to 0.2); "
+    "unresponsive=TEAM/N@S robot TEAM/N stops responding from simulated second S on "
+    "('+' joins several); "
+    "stall=TEAM/N:P that agent's solve stalls past its budget on a share P of its cycles "
+    "(0 to 1)"
+)
+
 
 @dataclass(frozen=True)
 class Faults:
@@ -83,8 +101,7 @@ class Faults:
     def parse(spec: str, players: int = 4) -> Faults:
         """``drop=0.3,loss=0.1,...``; bad input raises BdiError naming the item."""
         values: dict[str, Any] = {}
-        limits = {"drop": (0.0, 0.5), "miss": (0.0, 0.5), "noise": (1.0, 20.0),
-                  "delay": (0, 10), "loss": (0.0, 0.2)}
+        limits = LIMITS
         for item in filter(None, (s.strip() for s in spec.split(","))):
             name, _, value = item.partition("=")
             try:

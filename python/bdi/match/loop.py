@@ -102,7 +102,9 @@ class Match:
     every robot one deliberative cycle and one plan step, its action sent through the command
     server. Tests set a situation with ``place`` and step it; ``run`` plays to the end."""
 
-    def __init__(self, options: MatchOptions) -> None:
+    def __init__(self, options: MatchOptions, beliefs: bool = False) -> None:
+        """``beliefs``: every agent reads its actual beliefs every cycle (a recording shows
+        them; it costs time)."""
         self.options = options
         base = options.faults.world(options.world or WorldConfig())
         self.config = base.with_(match=MatchConfig(
@@ -126,7 +128,7 @@ class Match:
             RobotAgent(team, n, compiled[path], self.views[team],
                        pacer=CommandPacer(link.max_rate, keepalive=link.watchdog / 2),
                        reuse_unchanged=options.reuse_unchanged, budget=budget,
-                       watchdog=self.watchdog)
+                       watchdog=self.watchdog, beliefs=beliefs)
             for team in (BLUE, YELLOW) for n, path in enumerate(self.roles[team])]
         self.names = tuple(a.name for a in self.agents)
         #: the stall faults installed, by agent
@@ -291,7 +293,7 @@ def play(options: MatchOptions, trace: Path | None = None, record: Path | None =
          viewer: bool = False, progress: bool = False) -> MatchResult:
     """Play a whole match; ``record`` writes a rerun recording (and ``viewer`` streams it);
     ``progress`` shows a progress bar on a terminal."""
-    match = Match(options)
+    match = Match(options, beliefs=record is not None)
     recorder = None
     if record is not None:
         from .recording import Recorder, recording_id  # rerun is loaded only to record

@@ -3,22 +3,28 @@
 A match records only when asked (``bdi match --record FILE.rrd``): the match loop checks for a
 recorder before calling it, and this module is imported only then. The recorder takes each
 frame's report (the true world, the packet, each robot's step and the trace's record of it)
-and nothing else. The recorder gathers each
-frame's data and sends it in columns (``rr.send_columns``) every ``flush_frames`` frames, which
-costs a fraction of one log call per entity per frame.
+and nothing else; it gathers the rows and sends them in columns (``rr.send_columns``) every
+``flush_frames`` frames, which costs a fraction of one log call per entity per frame.
 
 Entities (rerun's 2D views draw y downward, so y is negated throughout):
 
-* ``field/lines`` (static): walls, goals, centre line and circle, penalty areas, zone bands;
+* ``field/lines`` (static): walls, goals, centre line and circle, penalty areas;
+* ``field/zones`` (static): the zone bands and lanes of the sensorial sub-layer, as blue sees
+  them, drawn thinner and in another colour than the markings;
 * ``field/ball``, ``field/ball/trail``: the true ball and its last second;
 * ``field/robots/<team>/<n>``: each robot's outline pointing its way, in its team's colour,
-  labelled, with the mind's state as hover data; ``.../trail``: its last second;
+  with the whole mind as hover data; ``.../trail``: its last second; ``field/labels/...``: its
+  number and selected plan, beside it (blue above, yellow below, so that robots in contact do
+  not write over each other);
 * ``field/vision/ball``, ``field/vision/robots/<team>/<n>``: what the camera reported;
-* ``minds/<team>/<n>``: a text log per cycle (justified desires, applicable intentions, the
-  selection and whether a reactive rule made it, the running plan and its status, the action);
+* ``minds/<team>/<n>/mind``: the robot's whole mind at each cycle, as a document that the
+  viewer wraps: the selection and the rule that made it, the running plan, its status and the
+  action, the justified desires, the applicable intentions, the inferred beliefs and the
+  percept; ``minds/<team>/<n>/log/decision`` and ``.../log/desires``: the same in short, a
+  text log line per cycle each (a history to scroll);
 * ``importance/<team>/<n>/<desire>``: each justified desire's importance, per cycle;
 * ``latency/<team>/<n>``: deliberation time per cycle, in milliseconds;
-* ``events``: goals, kick-offs, restarts, half time.
+* ``events``: goals, kick-offs, restarts, half time; ``guide``: how to read the minds.
 
 Timelines: ``cycle`` (the frame, a sequence) and ``sim_time`` (simulated seconds).
 """
@@ -28,6 +34,7 @@ from __future__ import annotations
 import math
 import os
 from collections import defaultdict
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -46,19 +53,44 @@ if TYPE_CHECKING:
 
 TEAM_COLOURS = {"blue": (60, 120, 255), "yellow": (240, 200, 40)}
 BALL_COLOUR = (255, 120, 0)
+MARKINGS = (200, 200, 200)
+ZONES = (70, 140, 120)  # the sensorial sub-layer's grid: not a field marking
 TRAIL_FRAMES = 30  # one second at 30 fps
+LABEL_OFFSET = 0.12  # m beside the robot its label is drawn at
+
+GUIDE = """\
+## Reading a robot's mind
+
+Each robot's tab shows, at the time the cursor is at:
+
+* its **mind**: the plan it selected and the rule that chose it (an intention rule, with
+  the importance of its desire, or a reactive rule, which comes before any intention);
+  the running plan after the cycle, its status and the basic action sent; the justified
+  desires with their importance; the applicable intentions as `plan importance
+  (file:line)`, the intention rule they come from; what it infers (its actual beliefs
+  beyond the percept and the strict facts); and its percept. A cycle that did not
+  deliberate says why (an overrun of the budget, a refused percept).
+* a **log** of its decisions and desires, a line per cycle, to scroll back through;
+* the importance of each justified desire over the match (a gap while it is not).
+
+The latency plot shows how long each robot's deliberation took. Hover over a robot on the
+field for its mind too.
+"""
 
 
 def _flip(x: float, y: float) -> tuple[float, float]:
     return (x, -y)
 
 
-def field_lines(config: WorldConfig) -> tuple[list[list[tuple[float, float]]], list[str]]:
-    """The static drawing of the field: polylines and a label for each."""
+Strips = list[list[tuple[float, float]]]
+
+
+def field_lines(config: WorldConfig) -> tuple[Strips, list[str]]:
+    """The static drawing of the field's markings: polylines and a label for each."""
     f = config.field
     hl, hw, gw, gd = f.half_length, f.half_width, f.goal_width / 2, f.goal_depth
     c = f.corner
-    strips: list[list[tuple[float, float]]] = []
+    strips: Strips = []
     labels: list[str] = []
     outline = [(-hl, -hw + c), (-hl + c, -hw), (hl - c, -hw), (hl, -hw + c), (hl, hw - c),
                (hl - c, hw), (-hl + c, hw), (-hl, hw - c), (-hl, -hw + c)]
@@ -78,12 +110,16 @@ def field_lines(config: WorldConfig) -> tuple[list[list[tuple[float, float]]], l
               for a in np.linspace(0, 2 * math.pi, 49)]
     strips.append(circle)
     labels.append("centre circle")
-    geometry = FieldGeometry(f)
-    for edge in geometry.band_edges:  # zone bands, as blue sees them
-        strips.append([(edge, -hw), (edge, hw)])
-        labels.append("zone band")
-    third = hw / 3
-    for y in (-third, third):
+    return [[_flip(*p) for p in s] for s in strips], labels
+
+
+def zone_lines(config: WorldConfig) -> tuple[Strips, list[str]]:
+    """The zone bands and lanes the sensorial sub-layer cuts the field into (blue's view)."""
+    f = config.field
+    hl, hw = f.half_length, f.half_width
+    strips: Strips = [[(edge, -hw), (edge, hw)] for edge in FieldGeometry(f).band_edges]
+    labels = ["zone band"] * len(strips)
+    for y in (-hw / 3, hw / 3):
         strips.append([(-hl, y), (hl, y)])
         labels.append("lane")
     return [[_flip(*p) for p in s] for s in strips], labels
@@ -117,50 +153,90 @@ class _Series:
         self.values.clear()
 
 
-def blueprint(agents: list[str]) -> rrb.Blueprint:
-    """The default layout: the field, each mind's log, and the latency and importance plots."""
-    minds = rrb.Tabs(*[rrb.TextLogView(origin=f"minds/{a}", name=f"mind {a}")
-                       for a in agents], name="minds")
+def blueprint(agents: Sequence[str], duration: float) -> rrb.Blueprint:
+    """The default layout, readable at 1600 x 900: the field and the events on the left; on
+    the right a tab per robot (its mind, wrapped; a log of its decisions; its desires'
+    importance) and the latency of every robot. Plots span the match, kick-off to full time."""
+    whole_match = rrb.TimeAxis(view_range=rrb.TimeRange(
+        start=rrb.TimeRangeBoundary.absolute(seconds=0.0),
+        end=rrb.TimeRangeBoundary.absolute(seconds=duration)))
+    log_columns = rrb.TextLogColumns(
+        timeline_columns=[rrb.encodings.TimelineColumn("sim_time"),
+                          rrb.encodings.TimelineColumn("cycle", visible=False)],
+        text_log_columns=[rrb.encodings.TextLogColumn("EntityPath", visible=False),
+                          rrb.encodings.TextLogColumn("LogLevel", visible=False),
+                          rrb.encodings.TextLogColumn("Body")])
+    robots = [rrb.Vertical(
+        rrb.TextDocumentView(origin=f"minds/{a}/mind", name=f"mind of {a}"),
+        rrb.TextLogView(origin=f"minds/{a}/log", name=f"{a}: decisions, desires",
+                        columns=log_columns),
+        rrb.TimeSeriesView(origin=f"importance/{a}", name=f"{a}: desire importance",
+                           axis_x=whole_match,
+                           plot_legend=rrb.PlotLegend(rrb.Corner2D.LeftTop)),
+        row_shares=[5, 3, 2], name=a) for a in agents]
     return rrb.Blueprint(
         rrb.Horizontal(
             rrb.Vertical(
                 rrb.Spatial2DView(origin="field", name="field"),
-                rrb.TextLogView(origin="events", name="events"),
-                row_shares=[4, 1]),
+                rrb.TextLogView(origin="events", name="events", columns=log_columns),
+                row_shares=[5, 1]),
             rrb.Vertical(
-                minds,
-                rrb.TimeSeriesView(origin="latency", name="deliberation latency (ms)"),
-                rrb.TimeSeriesView(origin="importance", name="desire importance"),
-                row_shares=[2, 1, 1]),
-            column_shares=[3, 2]),
-        rrb.TimePanel(timeline="sim_time", play_state="following"),
+                rrb.Tabs(*robots, rrb.TextDocumentView(origin="guide", name="how to read"),
+                         name="minds"),
+                rrb.TimeSeriesView(origin="latency", name="deliberation latency (ms)",
+                                   axis_x=whole_match,
+                                   plot_legend=rrb.PlotLegend(rrb.Corner2D.RightTop)),
+                row_shares=[5, 1]),
+            column_shares=[11, 9]),
+        rrb.TimePanel(timeline="sim_time", play_state="following", state="collapsed"),
         collapse_panels=True)
 
 
+def _short(rule: str) -> str:
+    """``asp/teams/paper/chase.lp:7:1`` as ``chase.lp:7``."""
+    path, line = rule.rsplit(":", 2)[:2] if rule.count(":") >= 2 else (rule, "")
+    return f"{Path(path).name}:{line}" if line else Path(path).name
+
+
 def _mind(record: dict[str, Any], step: Step) -> dict[str, str]:
-    """What the recording shows of a robot's mind at one cycle: the trace's record of it."""
+    """What the recording shows of a robot's mind at one cycle: the trace's record of it, and
+    the beliefs of its model; in short (for the log and the label) and whole (the document)."""
     selected = record.get("selected")
-    return {
-        "justified": ", ".join(f"{j['desire']}:{j['importance']}"
-                               for j in record.get("justified", [])),
-        "applicable": ", ".join(f"{a['plan']}:{a['importance']}@{a['rule']}"
-                                for a in record.get("applicable", [])),
-        "selected": ("(percept refused)" if step.cycle is None else
-                     "nothing" if selected is None else selected["plan"]),
-        "reactive": "yes" if record.get("reaction") else "no",
-        "running": record.get("running") or "none",
-        "status": step.status,
-        "action": str(step.action),
-        "problem": step.problem,
-    }
-
-
-def _mind_text(mind: dict[str, str]) -> str:
-    reactive = " (reactive rule)" if mind["reactive"] == "yes" else ""
-    text = (f"selected {mind['selected']}{reactive} | running {mind['running']} "
-            f"[{mind['status']}] | action {mind['action']} | justified "
-            f"{mind['justified'] or '-'} | applicable {mind['applicable'] or '-'}")
-    return text + (f" | {mind['problem']}" if mind["problem"] else "")
+    if step.cycle is None:
+        decision = f"did not deliberate ({step.problem})"
+        chosen, headline = f"**did not deliberate**: {step.problem}", "(no cycle)"
+    elif selected is None:
+        decision = chosen = "selected nothing: no rule applies"
+        headline = "-"
+    else:
+        how = ("reactive rule" if selected["kind"] == "reaction" else
+               f"intention {selected['importance']}")
+        decision = f"{selected['plan']} ({how}, {_short(selected['rule'])})"
+        kind = ("a reactive rule, before any intention" if selected["kind"] == "reaction"
+                else f"the intention rule {selected['rule']}, importance "
+                     f"{selected['importance']}")
+        chosen = f"**selected** `{selected['plan']}`, by {kind}"
+        headline = str(selected["plan"])
+    running = record.get("running") or "none"
+    decision += f" · running {running} [{step.status}] · {step.action}"
+    justified = ", ".join(f"{j['desire']} {j['importance']}" for j in record.get("justified", []))
+    applicable = ", ".join(f"{a['plan']} {a['importance']} ({_short(a['rule'])})"
+                           for a in record.get("applicable", []))
+    desires = f"desires {justified or 'none'} · intentions " + (", ".join(
+        f"{a['plan']} {a['importance']}" for a in record.get("applicable", [])) or "none")
+    believed = () if step.cycle is None else (step.cycle.deliberation.beliefs or ())
+    percept = set(step.percept)
+    inferred = ", ".join(f"`{b}`" for b in believed if b not in percept) or "nothing"
+    perceived = ", ".join(f"`{a}`" for a in sorted(str(a) for a in step.percept)) or "nothing"
+    document = "\n\n".join([
+        chosen,
+        f"**running** `{running}` ({step.status}) · **action** `{step.action}`",
+        f"**justified desires**: {justified or 'none'}",
+        f"**applicable intentions**: {applicable or 'none'}",
+        f"**infers**: {inferred}",
+        f"**perceives**: {perceived}"])
+    return {"decision": decision, "desires": desires, "document": document,
+            "headline": headline}
 
 
 def display_available() -> bool:
@@ -177,7 +253,8 @@ class Recorder:
         self.flush_frames = flush_frames
         path.parent.mkdir(parents=True, exist_ok=True)
         self.rec = rr.RecordingStream("bdi-soccer", recording_id=recording_id)
-        self.blueprint = blueprint(agents)
+        match = config.match
+        self.blueprint = blueprint(agents, match.halves * match.half_seconds)
         self.viewer = viewer and display_available()
         if self.viewer:
             self.rec.spawn(default_blueprint=self.blueprint)
@@ -185,9 +262,17 @@ class Recorder:
         else:
             self.rec.save(str(path), default_blueprint=self.blueprint)
         strips, labels = field_lines(config)
-        self.rec.log("field/lines", rr.LineStrips2D(strips, radii=0.004, colors=(200, 200, 200),
+        self.rec.log("field/lines", rr.LineStrips2D(strips, radii=0.004, colors=MARKINGS,
                                                      labels=labels, show_labels=False),
                      static=True)
+        strips, labels = zone_lines(config)
+        self.rec.log("field/zones", rr.LineStrips2D(strips, radii=0.0015, colors=ZONES,
+                                                     labels=labels, show_labels=False),
+                     static=True)
+        self.rec.log("guide", rr.TextDocument(GUIDE, media_type=rr.MediaType.MARKDOWN),
+                     static=True)
+        for agent in agents:
+            self.rec.log(f"latency/{agent}", rr.SeriesLines(names=agent), static=True)
         self.series: dict[str, _Series] = defaultdict(_Series)
         self.kinds: dict[str, str] = {}
         self.trails: dict[str, list[tuple[float, float]]] = defaultdict(list)
@@ -221,24 +306,25 @@ class Recorder:
         poses = {f"{r.team}/{r.number}": r.pose for r in world.robots}
         records = report.records or ({},) * len(report.steps)
         for name, step, record in zip(report.agents, report.steps, records, strict=True):
-            team = name.split("/")[0]
+            team, number = name.split("/")
             pose = poses[name]
             colour = TEAM_COLOURS[team]
             mind = _mind(record, step)
             self._row(f"field/robots/{name}", "robot", frame, now,
                       strip=robot_outline(pose.x, pose.y, pose.theta, size), colour=colour,
-                      label=f"{team[0]}{name.split('/')[1]} {mind['selected']}", **mind)
+                      mind=mind["document"])
+            side = 1.0 if team == "blue" else -1.0
+            self._row(f"field/labels/{name}", "point", frame, now,
+                      point=_flip(pose.x, pose.y + side * LABEL_OFFSET), radius=0.001,
+                      colour=colour, label=f"{team[0]}{number} {mind['headline']}")
             self._trail(f"field/robots/{name}", frame, now, _flip(pose.x, pose.y), colour)
-            self._row(f"minds/{name}", "text", frame, now, text=_mind_text(mind),
-                      level="INFO" if step.cycle is not None else "WARN")
+            level = "INFO" if step.cycle is not None else "WARN"
+            for part in ("decision", "desires"):
+                self._row(f"minds/{name}/log/{part}", "text", frame, now, text=mind[part],
+                          level=level)
+            self._row(f"minds/{name}/mind", "document", frame, now, text=mind["document"])
             self._row(f"latency/{name}", "scalar", frame, now, value=step.latency_ms)
-            now_justified = {j["desire"]: float(j["importance"])
-                             for j in record.get("justified", [])}
-            known = self.desires[name]
-            known.update(now_justified)
-            for desire in known:  # a gap, not a ramp, while a desire is not justified
-                self._row(f"importance/{name}/{desire}", "scalar", frame, now,
-                          value=now_justified.get(desire, math.nan))
+            self._importance(name, record, frame, now)
         packet = report.packet
         if packet is not None and self._noisy():
             if packet.ball is not None:
@@ -258,6 +344,21 @@ class Recorder:
         if self.pending >= self.flush_frames:
             self.flush()
 
+    def _importance(self, name: str, record: dict[str, Any], frame: int, now: float) -> None:
+        """Each desire's importance while it is justified: a gap, not a ramp, while it is
+        not; each series is named "team/n desire"."""
+        now_justified = {j["desire"]: float(j["importance"])
+                         for j in record.get("justified", [])}
+        known = self.desires[name]
+        for desire in now_justified:
+            if desire not in known:
+                self.rec.log(f"importance/{name}/{desire}",
+                             rr.SeriesLines(names=f"{name} {desire}"), static=True)
+        known.update(now_justified)
+        for desire in known:
+            self._row(f"importance/{name}/{desire}", "scalar", frame, now,
+                      value=now_justified.get(desire, math.nan))
+
     def _noisy(self) -> bool:
         v = self.config.vision
         return bool(v.position_noise or v.angle_noise or v.miss_probability or
@@ -275,19 +376,21 @@ class Recorder:
             if kind == "point":
                 columns: Any = rr.Points2D.columns(positions=v["point"], radii=v["radius"],
                                                    colors=v["colour"])
+                if any(v["label"]):
+                    columns = [*columns, *rr.Points2D.columns(labels=v["label"])]
             elif kind in ("strip", "robot"):
                 columns = rr.LineStrips2D.columns(strips=v["strip"], colors=v["colour"],
                                                   radii=[0.004] * len(series.frames),
                                                   ).partition([1] * len(series.frames))
                 if kind == "robot":
-                    columns = [*columns, *rr.LineStrips2D.columns(labels=v["label"])]
-                    hover = {k: v[k] for k in ("justified", "applicable", "selected",
-                                               "reactive", "running", "status", "action")}
                     self.rec.send_columns(path, indexes=indexes,
-                                          columns=rr.AnyValues.columns(**hover),  # type: ignore[arg-type]
+                                          columns=rr.AnyValues.columns(mind=v["mind"]),
                                           strict=False)
             elif kind == "text":
                 columns = rr.TextLog.columns(text=v["text"], level=v["level"])
+            elif kind == "document":
+                columns = rr.TextDocument.columns(
+                    text=v["text"], media_type=[rr.MediaType.MARKDOWN] * len(series.frames))
             else:
                 columns = rr.Scalars.columns(scalars=v["value"])
             self.rec.send_columns(path, indexes=indexes, columns=columns)
@@ -298,11 +401,6 @@ class Recorder:
         self.flush()
         self.rec.flush()
         self.rec.disconnect()
-
-    def how_to_open(self) -> str:
-        if self.viewer:
-            return f"Recording: {self.path} (also streamed to the viewer)"
-        return f"Recording: {self.path}  (open it with: rerun {self.path})"
 
 
 def recording_id(blue: str, yellow: str, seed: int) -> str:

@@ -12,15 +12,32 @@ from ..errors import BdiError
 _ROLE = re.compile(r"^(\d+)-[\w-]+\.lp$")
 
 
+def is_team(path: Path) -> bool:
+    """A team folder: a roles/ folder holding at least one <number>-<role>.lp file."""
+    roles = path / "roles"
+    return roles.is_dir() and any(_ROLE.match(p.name) for p in roles.glob("*.lp"))
+
+
+def shipped_teams() -> list[str]:
+    return sorted(p.name for p in paths.TEAMS_DIR.iterdir() if p.is_dir() and is_team(p))
+
+
 def team_folder(team: str) -> Path:
+    """The folder of a team given as a folder or as the name of one under asp/teams."""
     path = Path(team)
     if not path.is_dir():
         path = paths.TEAMS_DIR / team
+    shape = "a team is a folder with roles/<number>-<role>.lp files"
+    known = f"shipped: {', '.join(shipped_teams())}"
+    if not path.is_dir():
+        raise BdiError.single("team", f"no team '{team}': no such folder, here or under "
+                                      f"{paths.TEAMS_DIR} ({shape}; {known})")
     if not (path / "roles").is_dir():
-        known = ", ".join(sorted(p.name for p in paths.TEAMS_DIR.iterdir() if p.is_dir()
-                                 and (p / "roles").is_dir()))
-        raise BdiError.single("team", f"no team '{team}': a team is a folder with roles/"
-                                      f"<number>-<role>.lp files (shipped: {known})")
+        raise BdiError.single("team", f"{path} is not a team: it has no roles/ folder "
+                                      f"({shape}; {known})")
+    if not is_team(path):
+        raise BdiError.single("team", f"{path} is not a team: its roles/ folder holds no "
+                                      f"<number>-<role>.lp file ({shape}; {known})")
     return path
 
 

@@ -328,10 +328,13 @@ def semantic_checks(program: AgentProgram, space: _Space,
             first.location if first else where_agent, shown[0] if shown else None))
     if F("idle") in brave:
         shown = space.witness(F("idle"))
+        first_rule = program.intentions[0].location if program.intentions else \
+            program.desires[0].location if program.desires else where_agent
         findings.append(_finding(
             Severity.WARNING, "idle-percept",
             "there are admissible percepts under which nothing is selected (the running plan "
-            "then stays as it is)", where_agent, shown[0] if shown else None))
+            "then stays as it is): no intention or reactive rule, from this first one on, "
+            "applies", first_rule, shown[0] if shown else None))
     return findings
 
 

@@ -29,7 +29,10 @@ that `bdi compare --generated` catches each single-point change to the semantics
 
 from __future__ import annotations
 
+import argparse
 import random
+import sys
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 
@@ -282,3 +285,27 @@ class _Generator:
 def generate_agent(seed: int, config: GeneratorConfig | None = None) -> str:
     """The text of a random stratified agent, the same for the same seed and configuration."""
     return _Generator(seed, config or GeneratorConfig()).generate()
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """``python -m bdi.tools.generate``: print a random agent."""
+    parser = argparse.ArgumentParser(
+        prog="python -m bdi.tools.generate",
+        description="Print a random, stratified agent in the rule language (the agents bdi "
+                    "compare --generated and make mutants use).")
+    parser.add_argument("--seed", type=int, default=0, help="the agent's seed (default: 0)")
+    parser.add_argument("--rules", type=int, default=0,
+                        help="about this many rules, as the benchmarks' synthetic agents "
+                             "(default: 0, the comparison's size)")
+    args = parser.parse_args(argv)
+    if args.rules:
+        from ..bench.common import synthetic_config
+
+        print(generate_agent(args.seed, synthetic_config(args.rules)), end="")
+    else:
+        print(generate_agent(args.seed), end="")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

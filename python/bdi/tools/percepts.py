@@ -7,7 +7,7 @@ bad percept is reported at its line and column. The running plan is not part of 
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 import clingo
@@ -100,21 +100,39 @@ def _substitute(node: ast.AST, bindings: dict[str, clingo.Symbol]) -> ast.AST:
     return _Bind()(node)
 
 
+def outside_domain(atom: clingo.Symbol, domain: Iterable[clingo.Symbol]) -> str:
+    """Why an atom of a declared sensed predicate is not in its domain: the first argument
+    whose value no atom of the domain has there, and the values it may take."""
+    same = [d for d in domain if d.name == atom.name and len(d.arguments) == len(atom.arguments)]
+    for i, value in enumerate(atom.arguments):
+        allowed = sorted({d.arguments[i] for d in same})
+        if value not in allowed:
+            shown = ", ".join(map(str, allowed[:12])) + (", ..." if len(allowed) > 12 else "")
+            return (f"its argument {i + 1}, {value}, is outside the domain of "
+                    f"{atom.name}/{len(atom.arguments)} (there: {shown})")
+    return (f"this combination of arguments is outside the domain of "
+            f"{atom.name}/{len(atom.arguments)}")
+
+
 def explain_percept_error(exc: PerceptError, program: AgentProgram,
-                          percept: PerceptFile | None) -> BdiError:
-    """A BdiError pointing at the percept file's line for a percept the agent cannot take."""
+                          percept: PerceptFile | None,
+                          domain: Iterable[clingo.Symbol] = ()) -> BdiError:
+    """A BdiError pointing at the percept file's line for a percept the agent cannot take;
+    ``domain`` is every sensed atom of the agent (to say which argument is out of it)."""
     where_file = percept.path if percept is not None else "the percept"
     if isinstance(exc, UnknownAtoms):
         declared = ", ".join(f"{n}/{a}" for n, a in sorted(program.sensed_signatures)) or "none"
+        domain = list(domain)
         diags = []
         for atom in exc.atoms:
             loc = percept.where(atom) if percept is not None else None
-            diags.append(error(
-                "percept",
-                f"{atom} is not a sensed atom of this agent: no #external declaration covers it "
-                f"(sensed predicates: {declared})",
-                loc,
-            ))
+            if (atom.name, len(atom.arguments)) in program.sensed_signatures:
+                why = outside_domain(atom, domain)
+                text = f"{atom} is not a sensed atom of this agent: {why}"
+            else:
+                text = (f"{atom} is not a sensed atom of this agent: no #external declaration "
+                        f"covers it (sensed predicates: {declared})")
+            diags.append(error("percept", text, loc))
         return BdiError(diags)
     if isinstance(exc, UnknownRunningPlan):
         return BdiError.single(
