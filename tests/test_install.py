@@ -16,9 +16,10 @@ def test_the_wheel_installed_in_a_fresh_environment_decides(tmp_path: Path) -> N
     """Build the wheel, install it (without its dependencies, which come from this
     environment's site-packages as a plain path) into a new virtual environment, and run
     `bdi decide` there on the paper's agent, from a folder that is not the checkout."""
-    subprocess.run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps",
-                    "--no-build-isolation", "-w", str(tmp_path / "dist"), str(paths.ROOT)],
-                   check=True, capture_output=True, timeout=300)
+    build = subprocess.run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps",
+                            "--no-build-isolation", "-w", str(tmp_path / "dist"),
+                            str(paths.ROOT)], capture_output=True, text=True, timeout=300)
+    assert build.returncode == 0, build.stderr
     (wheel,) = (tmp_path / "dist").glob("bdi_soccer-*.whl")
     fresh = tmp_path / "fresh"
     subprocess.run([sys.executable, "-m", "venv", "--without-pip", str(fresh)], check=True,
