@@ -24,6 +24,10 @@ class Event:
     kind: str  # "kickoff", "goal", "stuck", "half_time", "full_time"
     team: str | None = None  # who scored, or who kicks off
     detail: str = ""
+    #: a goal: the robot (team, number) that touched the ball last, None if nobody did
+    touch: tuple[str, int] | None = None
+    #: a stuck-ball restart: where the ball was stuck
+    at: tuple[float, float] | None = None
 
 
 def formation(field: FieldConfig, team: str, players: int, kicking_off: bool,
@@ -73,11 +77,12 @@ class Referee:
                 self.world.place_robot(team, number, x, y, theta)
         self.world.place_ball(0.0, 0.0)
 
-    def _kickoff(self, now: float, team: str | None, detail: str) -> Event:
+    def _kickoff(self, now: float, team: str | None, detail: str,
+                 at: tuple[float, float] | None = None) -> Event:
         self._place_teams(team)
         self._anchor, self._anchor_time = (0.0, 0.0), now
         self.on_restart(now)
-        event = Event(now, "kickoff" if team else "stuck", team, detail)
+        event = Event(now, "kickoff" if team else "stuck", team, detail, at=at)
         self.events.append(event)
         return event
 
@@ -97,7 +102,7 @@ class Referee:
                 f", last touched by {touch[0]}/{touch[1]} (own side)" if touch[0] != scorer
                 else f", by {touch[0]}/{touch[1]}")
             goal = Event(now, "goal", scorer,
-                         f"{self.score[BLUE]}-{self.score[YELLOW]} (blue-yellow){by}")
+                         f"{self.score[BLUE]}-{self.score[YELLOW]} (blue-yellow){by}", touch)
             self.events.append(goal)
             events += [goal, self._kickoff(now, other_team(scorer), "after a goal")]
         elif now - self.half_start >= self.config.half_seconds:
@@ -107,7 +112,9 @@ class Referee:
             if dx * dx + dy * dy > self.config.stuck_distance ** 2:
                 self._anchor, self._anchor_time = (ball.x, ball.y), now
             elif now - self._anchor_time >= self.config.stuck_seconds:
-                events.append(self._kickoff(now, None, "the ball was stuck"))
+                events.append(self._kickoff(
+                    now, None, f"the ball was stuck at ({ball.x:.2f}, {ball.y:.2f})",
+                    (ball.x, ball.y)))
         return events
 
     def _end_half(self, now: float) -> list[Event]:

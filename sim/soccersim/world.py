@@ -65,6 +65,10 @@ class WorldState:
     step: int
     ball: Pose
     robots: tuple[RobotState, ...]
+    #: the robot that touched the ball last (team, number), None since a restart
+    last_touch: tuple[str, int] | None = None
+    #: how many times a robot has come into contact with the ball so far
+    touches: int = 0
 
 
 class Robot:
@@ -155,6 +159,8 @@ class World:
         self.shape_owner: dict[pymunk.Shape, tuple[str, int]] = {}
         #: the robot that touched the ball last (team, number), for the referee
         self.last_touch: tuple[str, int] | None = None
+        #: contacts between the ball and a robot so far (a robot touching it again counts)
+        self.touches = 0
         self._build_walls()
         self._build_ball()
         self.robots: dict[tuple[str, int], Robot] = {
@@ -168,6 +174,7 @@ class World:
             owner = self.shape_owner.get(shape)
             if owner is not None:
                 self.last_touch = owner
+                self.touches += 1
 
     # -- construction
     def _build_walls(self) -> None:
@@ -245,4 +252,5 @@ class World:
 
     def state(self) -> WorldState:
         return WorldState(self.time, self.steps, self.ball_state(),
-                          tuple(r.state() for r in self.robots.values()))
+                          tuple(r.state() for r in self.robots.values()), self.last_touch,
+                          self.touches)

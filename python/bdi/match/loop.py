@@ -34,6 +34,7 @@ from ..latency import summarize
 from ..progress import bar
 from ..symbols import SymbolText
 from .faults import Faults, StallFault
+from .statistics import StatisticsCollector
 from .summary import AgentSummary, MatchResult
 from .teams import relative, team_roles
 from .trace import TraceWriter, source_hashes, step_record
@@ -147,6 +148,7 @@ class Match:
         #: what the trace and the recorder print of each symbol, remembered
         self.text = SymbolText()
         self.keep_records = False
+        self.statistics = StatisticsCollector(self.config)
 
     def close(self) -> None:
         if self.watchdog is not None:
@@ -183,8 +185,10 @@ class Match:
             records = tuple(step_record(frame.index, frame.time, a.name, a.agent.program, s,
                                         self.text) for a, s in zip(self.agents, steps,
                                                                    strict=True))
-        return FrameReport(frame.index, frame.time, frame.events, tuple(steps), self.names,
-                           frame.state, frame.packet, records)
+        report = FrameReport(frame.index, frame.time, frame.events, tuple(steps), self.names,
+                             frame.state, frame.packet, records)
+        self.statistics.observe(report)
+        return report
 
     def _inject_world_faults(self) -> None:
         for team, number, at in self.options.faults.unresponsive:
@@ -286,7 +290,7 @@ class Match:
             sim.score, list(self.events), summaries, sim.frame, sim.time, wall,
             counters["commands"], counters["vision"],
             {BLUE: self.options.blue, YELLOW: self.options.yellow},
-            self.options.faults.describe())
+            self.options.faults.describe(), self.statistics.stats)
 
 
 def play(options: MatchOptions, trace: Path | None = None, record: Path | None = None,

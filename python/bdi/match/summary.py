@@ -9,6 +9,8 @@ from dataclasses import dataclass, field
 from soccersim import BLUE, YELLOW
 from soccersim.referee import Event
 
+from .statistics import SoccerStatistics
+
 
 @dataclass
 class AgentSummary:
@@ -41,6 +43,7 @@ class MatchResult:
     vision: dict[str, int]
     teams: dict[str, str] = field(default_factory=dict)
     faults: str = "none"
+    statistics: SoccerStatistics = field(default_factory=SoccerStatistics)
 
     @property
     def speed(self) -> float:
@@ -63,6 +66,7 @@ def summary_text(result: MatchResult) -> str:
     restarts = Counter(e.kind for e in result.events)
     lines.append(f"Restarts: {restarts.get('kickoff', 0)} kick-offs, {restarts.get('stuck', 0)}"
                  f" stuck-ball restarts")
+    lines += result.statistics.text(result.teams)
     lines.append(f"Played {result.simulated_seconds:.0f} simulated seconds ({result.frames} "
                  f"frames) in {result.wall_seconds:.1f} s: {result.speed:.1f} x real time")
     lines.append("")
