@@ -8,6 +8,7 @@ reports at the user's file, line and column.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 
 from clingo import ast
 
@@ -76,7 +77,7 @@ class IntentionRule:
     def kind(self) -> str:
         return "reaction" if self.reactive else "intention"
 
-    @property
+    @cached_property  # read every cycle a match counts what was intended
     def desire_name(self) -> str:
         """The name of the desire the rule achieves (``mark`` for ``mark(X)``), or
         ``reaction`` for a reactive rule."""
