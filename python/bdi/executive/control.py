@@ -12,7 +12,15 @@ from dataclasses import dataclass
 
 from pymunk import Vec2d
 
-from soccersim.actions import STOP, BasicAction, arc, forward, rotate_ccw, rotate_cw
+from soccersim.actions import (
+    STOP,
+    BasicAction,
+    arc,
+    backward,
+    forward,
+    rotate_ccw,
+    rotate_cw,
+)
 from soccersim.frame import wrap_angle
 
 from .geometry import unit
@@ -22,6 +30,7 @@ CRUISE = 0.5  # m/s: the speed to travel at
 CAREFUL = 0.25  # m/s: when dribbling, or close to the target
 TURN = 0.25  # m/s per wheel when turning on the spot
 BALL_OFFSET = 0.105  # m from a robot's centre to the ball held between its prongs
+WHEEL_BASE = 0.12  # m between the wheels (the league's robots: sim/soccersim/config.py)
 
 
 def _quantised(action: BasicAction) -> BasicAction:
@@ -35,6 +44,24 @@ def turn_toward(me: Seen, heading: float, speed: float = TURN) -> BasicAction:
     error = wrap_angle(heading - me.theta)
     s = max(0.04, min(speed, abs(error) * 0.09))
     return _quantised(rotate_ccw(s) if error > 0 else rotate_cw(s))
+
+
+def unicycle(v: float, omega: float) -> BasicAction:
+    """The basic action that moves the robot's centre at ``v`` m/s (negative: backward) while
+    turning at ``omega`` rad/s (positive: counter-clockwise)."""
+    if abs(omega) < 0.05:
+        if abs(v) < 0.01:
+            return STOP
+        return _quantised(forward(v) if v > 0 else backward(v))
+    if abs(v) < 0.01:
+        return turn_toward_rate(omega)
+    return _quantised(arc(v, v / omega))
+
+
+def turn_toward_rate(omega: float) -> BasicAction:
+    """A turn on the spot at ``omega`` rad/s."""
+    return _quantised(rotate_ccw(abs(omega) * WHEEL_BASE / 2) if omega > 0
+                      else rotate_cw(abs(omega) * WHEEL_BASE / 2))
 
 
 def drive_to(me: Seen, target: Vec2d, speed: float = CRUISE, tolerance: float = 0.05,

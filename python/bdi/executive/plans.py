@@ -24,7 +24,15 @@ from pymunk import Vec2d
 from soccersim.actions import STOP, BasicAction, Motion, backward
 from soccersim.frame import wrap_angle
 
-from .control import BALL_OFFSET, CRUISE, Bounds, drive_to, push_toward, turn_toward
+from .control import (
+    BALL_OFFSET,
+    CRUISE,
+    Bounds,
+    drive_to,
+    push_toward,
+    turn_toward,
+    unicycle,
+)
 from .geometry import LANES, ZONES, unit
 from .names import Key, robot_key
 from .sensorial import Seen, TeamView
@@ -270,35 +278,74 @@ class DribbleTo(BallPlan):
 
 
 class Guard(Plan):
-    """guard: the goalkeeper's plan: keep on a line just in front of our goal, where a shot
-    would cross it (or between the ball and the middle of the goal), facing the field. It runs
-    until something else is chosen."""
+    """guard: the goalkeeper's plan. It keeps on a rail just in front of our goal line, side
+    on (facing along the line, either way), and moves along it by driving forward and backward
+    to where a shot would cross the line (or between the ball and the middle of the goal).
+
+    Side on, it moves at once, without turning, and what it pushes goes along the line, not
+    over it: turning on the spot sweeps its corners (0.129 m from its centre) over a line it
+    stands 0.11 m in front of, and a ball there with them. So it turns only to come back to
+    the rail. A loose ball near and in front of it, it charges, away from the goal; a ball
+    near and level with it or behind it, it leaves alone, standing still. It runs until
+    something else is chosen."""
 
     timeout = float("inf")
-    LINE = 0.11  # m in front of the goal line
+    RAIL = 0.11  # m from the goal line to the keeper's centre
+    NEAR = 0.3  # m: a ball nearer than this is the keeper's to deal with
+    LEVEL = 0.02  # m: a near ball less than this in front of the keeper's centre is level
+    CHARGE = 0.15  # m: how far through the ball the keeper charges it
+    LOOSE = 0.25  # m/s: a ball slower than this is loose, for the keeper to charge
+    SPEED = 0.5  # m/s along the rail
+    STEER = 0.3  # rad: the most the keeper steers off the rail's direction to correct x
 
     def act(self, me: Seen) -> tuple[BasicAction, Status]:
         geo = self.context.view.geometry
         ball = self.context.ball()
-        goal = geo.own_goal()
-        half = geo.field.goal_width / 2 - 0.05
-        line = goal.x + self.LINE
+        rail = geo.own_goal().x + self.RAIL
+        # its centre goes as far as each post: its body then closes the gap between the post
+        # and a ball rolling in along the goal line from the corner
+        half = geo.field.goal_width / 2
         if ball is None:
             y = 0.0
-        elif ball.velocity.x < -0.2 and ball.point.x > line:  # a shot: where it will cross
-            y = ball.point.y + ball.velocity.y * (line - ball.point.x) / ball.velocity.x
+        elif ball.velocity.x < -0.2 and ball.point.x > rail:  # a shot: where it will cross
+            y = ball.point.y + ball.velocity.y * (rail - ball.point.x) / ball.velocity.x
         else:
             y = ball.point.y * 0.6
-        spot = Vec2d(line, max(-half, min(half, y)))
-        if (spot - me.point).length > 0.04:
-            action, _ = drive_to(me, spot, CRUISE, tolerance=0.02)
-            return action, Status.RUNNING
-        facing = 0.0 if ball is None else (ball.point - me.point).angle
-        if abs(facing) > 1.2:
-            facing = 1.2 if facing > 0 else -1.2
-        if abs(facing - me.theta) > 0.25:
-            return turn_toward(me, facing), Status.RUNNING
-        return STOP, Status.RUNNING
+        target = Vec2d(rail, max(-half, min(half, y)))
+        near = ball is not None and (ball.point - me.point).length < self.NEAR
+        if near and ball is not None:
+            if ball.point.x < me.point.x + self.LEVEL:
+                # the ball is beside the keeper or between it and the goal line: whatever the
+                # keeper did would push it in, and a ball left alone seldom rolls in
+                return STOP, Status.RUNNING
+            if ball.velocity.length < self.LOOSE:
+                # a loose ball in front: charge it, away from the goal's centre, before an
+                # opponent pushes it and the keeper into the goal (turning sweeps it sideways,
+                # not in). A ball rolling at it, it blocks side on, from the rail.
+                away = unit(ball.point - geo.own_goal())
+                action, _ = drive_to(me, ball.point + away * self.CHARGE, CRUISE,
+                                     tolerance=0.02)
+                return action, Status.RUNNING
+        # the rail's direction nearer the robot's heading: +y or -y
+        heading = math.pi / 2 if math.sin(me.theta) >= 0 else -math.pi / 2
+        off = abs(me.point.x - rail)
+        if off > 0.08 or abs(wrap_angle(heading - me.theta)) > 0.6:
+            if near:  # a ball rolling at it: block it as it stands, turning would sweep it
+                return STOP, Status.RUNNING
+            if off > 0.04:  # back to the rail first
+                action, _ = drive_to(me, target, CRUISE, tolerance=0.03)
+                return action, Status.RUNNING
+            return turn_toward(me, heading), Status.RUNNING
+        along = math.sin(heading)  # +1 when heading +y
+        error = target.y - me.point.y
+        v = max(-self.SPEED, min(self.SPEED, 3.0 * error * along))
+        if abs(error) < 0.015:
+            v = 0.0
+        # steer back toward the rail while moving (the direction of travel gains an x part)
+        correction = max(-self.STEER, min(self.STEER, 4.0 * (rail - me.point.x)))
+        desired = heading - correction * (1.0 if v >= 0 else -1.0) * along
+        omega = max(-2.0, min(2.0, 4.0 * wrap_angle(desired - me.theta)))
+        return unicycle(v, omega), Status.RUNNING
 
 
 class Mark(Plan):
