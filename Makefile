@@ -8,7 +8,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: help setup test check match compare mutants bench soak lint clean
+.PHONY: help setup test check match tournament compare mutants bench soak lint clean
 
 ## help: list every target, one line each
 help:
@@ -47,6 +47,16 @@ SEED ?= 0
 RUN := runs/$(shell date +%Y%m%d-%H%M%S)-paper-vs-baseline-seed$(SEED)
 match: setup
 	$(BIN)/bdi match --blue paper --yellow baseline --seed $(SEED) --out $(RUN)
+
+## tournament: BLUE=A YELLOW=B [SPRT=0,20] [PAIRS=N] [HALF=T]: paired matches, Elo, SPRT
+# on a local Ray instance, one worker per core; results and plot in runs/tournament-A-vs-B/
+BLUE ?= paper
+YELLOW ?= baseline
+SPRT ?= 0,20
+HALF ?= 300
+tournament: setup
+	$(BIN)/bdi tournament --blue $(BLUE) --yellow $(YELLOW) --sprt $(SPRT) --half-seconds $(HALF) \
+	  $(if $(PAIRS),--pairs $(PAIRS)) --out runs/tournament-$(notdir $(BLUE))-vs-$(notdir $(YELLOW))
 
 ## compare: the engine against the Prolog reference, shipped and 500 generated agents
 # every shipped agent over 1000 sampled cycles, 500 generated agents over 10 cycles each;

@@ -40,14 +40,3 @@ def test_bad_match_arguments(bdi) -> None:
     assert run.code == 2 and "no team 'nobody'" in run.err and "shipped: baseline, paper" in run.err
     run = bdi("match", "--faults", "drop=0.9", "--half-seconds", "1")
     assert run.code == 2 and "--faults 'drop=0.9'" in run.err
-
-
-def test_a_tiny_tournament(capsys) -> None:  # type: ignore[no-untyped-def]
-    from bdi.tournament import main
-
-    assert main(["--matches", "2", "--halves", "1", "--half-seconds", "1",
-                 "--first-seed", "7"]) == 0
-    out = capsys.readouterr().out
-    assert re.findall(r"^seed +(\d+): paper \d+ - \d+ baseline", out, re.M) == ["7", "8"]
-    assert re.search(r"2 matches: \d won, \d drawn, \d lost; goals \d+ - \d+", out)
-    assert "blue plans selected (cycles): " in out and "guard" in out

@@ -7,6 +7,7 @@ messages then name it ``<stdin>``.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import io
 import json
 import math
@@ -34,6 +35,7 @@ from .language.syntax import parse_term
 from .match import Faults, MatchOptions, play, summary_text
 from .match.faults import HELP as FAULTS_HELP
 from .match.loop import DEFAULT_CONFLICTS
+from .match.teams import team_roles
 from .match.trace import cycle_json
 from .progress import shown
 from .tools.check import check_agent
@@ -266,6 +268,56 @@ def cmd_match(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _elo_bounds(text: str) -> tuple[float, float]:
+    """--sprt ELO0,ELO1: two finite numbers, the first below the second."""
+    try:
+        elo0, elo1 = (float(x) for x in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"'{text}' is not ELO0,ELO1 (two numbers, e.g. 0,20)") from None
+    if not (math.isfinite(elo0) and math.isfinite(elo1) and elo0 < elo1):
+        raise argparse.ArgumentTypeError(f"'{text}': ELO0 must be below ELO1, both finite")
+    return elo0, elo1
+
+
+def cmd_tournament(args: argparse.Namespace) -> int:
+    from .tournament import ResultsFile, TeamBundle, TournamentSpec, run_tournament
+    from .tournament.report import summary_json, summary_text, write_plot
+    from .tournament.runner import TournamentError
+
+    faults = Faults.parse(args.faults or "", args.players).describe()
+    spec = TournamentSpec(
+        TeamBundle.of(args.blue, args.players), TeamBundle.of(args.yellow, args.players),
+        league=args.league, pairs=args.pairs or (1000 if args.sprt else 20),
+        first_seed=args.first_seed, halves=args.halves, half_seconds=args.half_seconds,
+        players=args.players, faults=faults, sprt=args.sprt)
+    for team in (args.blue, args.yellow):  # every role compiles: a bad team fails here, once
+        for role in team_roles(team, args.players):
+            compile_agent([str(role)])
+    out = Path(args.out) if args.out else None
+    if out is not None:
+        out.mkdir(parents=True, exist_ok=True)
+    results = ResultsFile(out / "results.jsonl" if out else None, spec)
+    try:
+        # Ray prints what its workers report (one that died, say) on standard output, which
+        # holds the summary alone: while matches are played, that goes to standard error
+        with contextlib.redirect_stdout(sys.stderr):
+            tournament = run_tournament(spec, results, args.workers, args.address,
+                                        None if args.quiet else sys.stderr)
+    except TournamentError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return EXIT_INTERNAL
+    text = summary_text(tournament)
+    print(text)
+    if out is not None:
+        (out / "summary.json").write_text(json.dumps(summary_json(tournament), indent=1) + "\n")
+        (out / "summary.txt").write_text(text + "\n")
+        write_plot(tournament.standing, out / "tournament.png")  # type: ignore[arg-type]
+        print(f"Results: {out / 'results.jsonl'}, {out / 'summary.json'}, "
+              f"{out / 'tournament.png'}")
+    return EXIT_OK
+
+
 def cmd_explain(args: argparse.Namespace) -> int:
     trace = Path(args.trace)
     if trace.is_dir():  # a run folder of bdi match --out
@@ -356,6 +408,46 @@ def build_parser() -> argparse.ArgumentParser:
     _add_ground_limit(p)
     _add_quiet(p)
     p.set_defaults(run=cmd_match)
+
+    p = sub.add_parser("tournament", help="pairs of seeded matches (sides swapped) between "
+                       "two teams, on Ray: Elo with its interval, and an SPRT that stops early")
+    p.add_argument("--blue", default="paper", metavar="A",
+                   help="the team under test, blue in the first match of each pair (a team "
+                        "folder or a name under asp/teams; default: paper)")
+    p.add_argument("--yellow", default="baseline", metavar="B",
+                   help="its opponent (default: baseline)")
+    p.add_argument("--league", choices=["paper"], default="paper",
+                   help="the league the matches are played in (default: paper)")
+    p.add_argument("--pairs", type=integer(1, 100_000), metavar="N",
+                   help="pairs to play, at most (default: 20; with --sprt 1,000, the test "
+                        "stopping it as soon as it decides)")
+    p.add_argument("--sprt", type=_elo_bounds, metavar="ELO0,ELO1",
+                   help="a sequential probability ratio test of H0 (the Elo difference is "
+                        "ELO0) against H1 (it is ELO1), alpha = beta = 0.05, on the pentanomial "
+                        "of pair scores; the tournament stops when it decides")
+    p.add_argument("--halves", type=integer(1, 10), default=2,
+                   help="halves of each match (default: 2)")
+    p.add_argument("--half-seconds", type=number(0.0, 86_400.0, low_open=True), default=300.0,
+                   metavar="T", help="simulated seconds per half (default: 300)")
+    p.add_argument("--first-seed", type=SEED, default=0, metavar="S",
+                   help="the seed of the first pair; pair i plays seed S + i (default: 0)")
+    p.add_argument("--players", type=int, default=4, choices=[3, 4],
+                   help="robots a side, the goalkeeper included (default: 4)")
+    p.add_argument("--workers", type=integer(0, 4096), metavar="N",
+                   help="CPUs of the local Ray instance (default: all cores); 0 plays the "
+                        "matches one after the other in this process, without Ray")
+    p.add_argument("--address", metavar="ADDR",
+                   help="join the Ray cluster at ADDR (e.g. ray://head:10001 or auto) instead "
+                        "of starting a local instance; its nodes need this package installed")
+    p.add_argument("--out", metavar="DIR",
+                   help="write DIR/results.jsonl (one line per match, appended as each ends; "
+                        "run again to resume), DIR/summary.json and DIR/tournament.png")
+    p.add_argument("--faults", metavar="SPEC",
+                   help="faults in every match, as for bdi match (robots named by colour: "
+                        "each pair plays them once against each team)")
+    p.add_argument("-q", "--quiet", action="store_true",
+                   help="no progress lines (one per pair counted) on standard error")
+    p.set_defaults(run=cmd_tournament)
 
     p = sub.add_parser("explain", help="why a robot selected what it did, at one cycle of a trace")
     p.add_argument("trace", metavar="TRACE",

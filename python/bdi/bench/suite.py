@@ -13,7 +13,9 @@ seeded sequence of (percept, running plan) cycles:
 * **scaling**: synthetic agents of 10 to 10,000 rules, each in a process of its own: grounding
   time, per-cycle latency, resident memory, and the Prolog reference's;
 * **stability**: one agent for 100,000 cycles, latency and memory early and late;
-* **speed**: the world alone and a whole 4-against-4 match, in simulated seconds per wall second.
+* **speed**: the world alone and a whole 4-against-4 match, in simulated seconds per wall second;
+* **tournament**: matches a minute on Ray with 1 and 2 workers (the Ray instance's start timed
+  apart), and with 0 (one after the other in this process).
 
 Ratios are computed pair by pair from figures of the same run.
 """
@@ -21,6 +23,7 @@ Ratios are computed pair by pair from figures of the same run.
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import multiprocessing
 import platform
@@ -62,12 +65,15 @@ class BenchConfig:
     world_seconds: float = 120.0
     match_seconds: float = 60.0
     match_seed: int = 0
+    tournament_pairs: int = 2  # pairs of paper v baseline, each match two halves of:
+    tournament_half_seconds: float = 30.0
 
     @staticmethod
     def quick() -> BenchConfig:
         return BenchConfig(cycles=40, warmup=10, fresh_cycles=10, sizes=(10, 100),
                            scaling_cycles=20, prolog_budget_s=20.0, stability_cycles=3000,
-                           world_seconds=2.0, match_seconds=2.0)
+                           world_seconds=2.0, match_seconds=2.0, tournament_pairs=1,
+                           tournament_half_seconds=2.0)
 
 
 def rss_mib() -> float:
@@ -291,6 +297,46 @@ def bench_speed(config: BenchConfig) -> dict[str, Any]:
     return speed
 
 
+def _same(runner: Any) -> Any:
+    return runner
+
+
+def bench_tournament(config: BenchConfig) -> dict[str, Any]:
+    """Tournament throughput: the same pairs played in this process and on a local Ray
+    instance of 1 and of 2 workers; the Ray start is timed apart from the matches."""
+    from ..tournament import (
+        InProcessRunner,
+        RayRunner,
+        ResultsFile,
+        TeamBundle,
+        Tournament,
+        TournamentSpec,
+    )
+    from ..tournament.runner import Runner
+
+    spec = TournamentSpec(TeamBundle.of("paper", 4), TeamBundle.of("baseline", 4),
+                          pairs=config.tournament_pairs,
+                          half_seconds=config.tournament_half_seconds)
+    figures: dict[str, Any] = {"matches": 2 * spec.pairs, "halves": spec.halves,
+                               "half_seconds": spec.half_seconds, "runs": {}}
+    scores = []
+    for workers in (0, 1, 2):
+        start = time.perf_counter()
+        runner: Runner = InProcessRunner() if workers == 0 else RayRunner(workers)
+        started = time.perf_counter() - start
+        tournament = Tournament(spec, ResultsFile(None, spec), functools.partial(_same, runner))
+        current = tournament.run()
+        scores.append([(p.first["score"], p.second["score"]) for p in current.pairs])
+        match_seconds = tournament.wall_seconds
+        figures["runs"][str(workers)] = {
+            "start_s": round(started, 2), "matches_s": round(match_seconds, 2),
+            "matches_per_minute": round(60 * tournament.played / match_seconds, 2)}
+    figures["same_scores"] = all(s == scores[0] for s in scores)
+    one = figures["runs"]["1"]["matches_per_minute"]
+    figures["speedup_2_workers"] = round(figures["runs"]["2"]["matches_per_minute"] / one, 2)
+    return figures
+
+
 # --------------------------------------------------------------------------- the report
 
 
@@ -350,6 +396,15 @@ def table(results: dict[str, Any]) -> str:
         f"(robots driving {sp['world_driving']}x); 4-against-4 match deliberating every frame "
         f"{sp['match_every_frame']}x; with the unchanged-percept shortcut "
         f"{sp['match_reuse_unchanged']}x ({sp['reuse_share']:.0%} of cycles reused)")
+    t = results["tournament"]
+    runs = t["runs"]
+    add("")
+    add(f"Tournament throughput ({t['matches']} matches of {t['halves']} x "
+        f"{t['half_seconds']:g} s, paper v baseline), matches a minute: in one process "
+        f"{runs['0']['matches_per_minute']}; Ray 1 worker {runs['1']['matches_per_minute']}, "
+        f"2 workers {runs['2']['matches_per_minute']} ({t['speedup_2_workers']}x; Ray's start "
+        f"{runs['1']['start_s']} s, not counted); the same scores everywhere: "
+        f"{'yes' if t['same_scores'] else 'NO'}")
     add("")
     add("Goals")
     for goal in results["goals"]:
@@ -428,6 +483,8 @@ def run(config: BenchConfig, with_prolog: bool = True,
     results["stability"] = stability_run(config.stability_cycles)
     say("speed ...")
     results["speed"] = bench_speed(config)
+    say("tournament ...")
+    results["tournament"] = bench_tournament(config)
     results["goals"] = goals(results)
     results["seconds"] = round(time.perf_counter() - start, 1)
     return results
