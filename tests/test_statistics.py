@@ -17,6 +17,7 @@ from soccersim.world import Pose, RobotState, WorldState
 CONFIG = WorldConfig()
 #: where each robot stands in the hand-made frames: blue attacks toward +x
 STANDS = {(BLUE, 0): (-1.2, 0.0), (BLUE, 1): (0.0, 0.0), (BLUE, 2): (0.0, 0.5),
+          (BLUE, 3): (1.2, -0.2),
           (YELLOW, 0): (1.2, 0.0), (YELLOW, 1): (0.4, -0.5)}
 
 
@@ -114,6 +115,11 @@ def _goal(p: Play) -> None:
     p.frame((1.4, 0.0, 2.0, 0.0), Event(2.0, "goal", BLUE, touch=(BLUE, 1)))
 
 
+def _goal_pushed_in(p: Play) -> None:  # dribbled over the line: no release, still a shot
+    p.frame((1.3, -0.2, 0.3, 0.0), touch=(BLUE, 3))
+    p.frame((1.4, -0.2, 0.3, 0.0), Event(2.0, "goal", BLUE, touch=(BLUE, 3)))
+
+
 COUNTS = ("passes_attempted", "passes_completed", "shots", "shots_on_target", "goals",
           "own_goals", "keeper_own_goals")
 NONE = (0, 0, 0, 0, 0, 0, 0)
@@ -129,6 +135,7 @@ CASES = [  # play, then the counts of COUNTS for blue and for yellow
     # a release away from the opponent goal is a pass attempt; the goal's restart ends it
     (_keeper_own_goal, (1, 0, 0, 0, 0, 1, 1), (0, 0, 0, 0, 1, 0, 0)),
     (_goal, (0, 0, 1, 1, 1, 0, 0), NONE),
+    (_goal_pushed_in, (0, 0, 1, 1, 1, 0, 0), NONE),
 ]
 
 

@@ -6,7 +6,8 @@ coach would count. specs/world.md ("Soccer statistics") defines each one.
   ``RELEASE_DISTANCE`` from it moving at ``RELEASE_SPEED`` or faster. A release whose straight
   path (with the ball's rolling deceleration) reaches the opponent goal line within
   ``SHOT_SPREAD`` goal widths of the goal's centre is a **shot**, **on target** when it crosses
-  inside the mouth; any other release is a **pass attempt**, ended by the next robot other
+  inside the mouth (a goal pushed in by its scorer without a release is a shot on target
+  too); any other release is a **pass attempt**, ended by the next robot other
   than the passer to touch the ball (**completed** when a teammate) or by a restart; the
   passer touching it first makes it a dribble, which is not counted;
 * **goals** and **own goals** (by the last touch the referee reports), and the goals the
@@ -225,6 +226,10 @@ class StatisticsCollector:
         stats = self.stats
         if event.kind == "goal" and event.team is not None:
             stats.goals[event.team] += 1
+            if self._holder is not None and self._holder[0] == event.team:
+                # pushed in without a release (a dribble over the line): a shot on target too
+                stats.shots[event.team] += 1
+                stats.shots_on_target[event.team] += 1
             conceding = other_team(event.team)
             if event.touch is not None and event.touch[0] == conceding:
                 stats.own_goals[conceding] += 1

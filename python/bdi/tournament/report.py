@@ -91,6 +91,7 @@ def write_plot(current: Standing, path: Path) -> None:
     """tournament.png: matplotlib, without a display (the Agg canvas, no global state)."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
+    from matplotlib.ticker import MaxNLocator
 
     spec = current.spec
     panels = 3 if spec.sprt is not None else 2
@@ -114,6 +115,7 @@ def write_plot(current: Standing, path: Path) -> None:
         for bound, name in zip(spec.sprt, ("elo0", "elo1"), strict=True):
             elo_axis.axhline(bound, linestyle="--", linewidth=0.8, color="grey")
             elo_axis.annotate(name, (pairs[-1] if pairs else 1, bound), fontsize=8)
+    elo_axis.xaxis.set_major_locator(MaxNLocator(integer=True))
     elo_axis.set_xlabel("pairs played")
     elo_axis.set_ylabel(f"Elo of {spec.a.name} over {spec.b.name}")
     elo_axis.legend(loc="best", fontsize=8)
@@ -123,6 +125,7 @@ def write_plot(current: Standing, path: Path) -> None:
         llr_axis.plot(pairs, [p.llr or 0.0 for p in history], marker=".")
         for bound in current.bounds:
             llr_axis.axhline(bound, linestyle="--", linewidth=0.8, color="grey")
+        llr_axis.xaxis.set_major_locator(MaxNLocator(integer=True))
         llr_axis.set_xlabel("pairs played")
         llr_axis.set_ylabel("log-likelihood ratio")
         llr_axis.set_title(verdict_text(current) or "", fontsize=9)
@@ -131,6 +134,7 @@ def write_plot(current: Standing, path: Path) -> None:
     labels = ["0", "0.5", "1", "1.5", "2"]
     bars.bar(labels, current.pentanomial.counts)
     bars.set_xlabel(f"pair score of {spec.a.name} (of 2)")
+    bars.yaxis.set_major_locator(MaxNLocator(integer=True))
     bars.set_ylabel("pairs")
     bars.set_title(f"won {current.wins}, drawn {current.draws}, lost {current.losses} "
                    f"(goals {current.goals_for}-{current.goals_against})", fontsize=9)
