@@ -199,7 +199,7 @@ def test_a_folder_without_roles_is_not_a_team(bdi, tmp_path: Path) -> None:
     assert run.code == 2 and "is not a team: it has no roles/ folder" in run.err
     run = bdi("match", "--blue", str(tmp_path / "empty"), "--half-seconds", "1")
     assert run.code == 2 and "holds no <number>-<role>.lp file" in run.err
-    assert "(shipped: baseline, paper)" in run.err or "shipped: baseline, paper)" in run.err
+    assert "shipped: baseline, paper, wall, zonal)" in run.err
 
 
 def test_a_percept_outside_a_declared_domain_names_the_argument(bdi, tmp_path: Path) -> None:
