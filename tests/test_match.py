@@ -37,6 +37,7 @@ def test_match_with_a_run_folder(bdi, tmp_path: Path) -> None:
 
 def test_bad_match_arguments(bdi) -> None:
     run = bdi("match", "--blue", "nobody", "--half-seconds", "1")
-    assert run.code == 2 and "no team 'nobody'" in run.err and "shipped: baseline, paper, wall, zonal" in run.err
+    assert run.code == 2 and "no team 'nobody'" in run.err
+    assert "shipped: baseline, paper, wall, zonal" in run.err
     run = bdi("match", "--faults", "drop=0.9", "--half-seconds", "1")
     assert run.code == 2 and "--faults 'drop=0.9'" in run.err

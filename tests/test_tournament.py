@@ -136,3 +136,21 @@ def test_the_standing_counts_pairs_in_seed_order_only() -> None:
     assert (current.wins, current.draws, current.losses) == (2, 2, 2)
     assert (current.goals_for, current.goals_against) == (4, 5)
     assert tuple(current.pentanomial.counts) == (0, 1, 1, 1, 0) and current.finished
+
+
+BAD_ARGUMENTS = [  # arguments, what the message says (exit 2, nothing played)
+    (("--sprt", "5"), "'5' is not ELO0,ELO1"),
+    (("--sprt", "20,0"), "ELO0 must be below ELO1"),
+    (("--blue", "nobody"), "no team 'nobody'"),
+    (("--workers", "0", "--address", "127.0.0.1:1"), "--workers 0 plays in this process"),
+    (("--pairs", "0"), "--pairs: 0 is out of range"),
+    (("--half-seconds", "-3"), "--half-seconds: -3 is out of range"),
+]
+
+
+@pytest.mark.parametrize(("arguments", "message"), BAD_ARGUMENTS)
+def test_bad_tournament_arguments(bdi, tmp_path: Path, arguments: tuple[str, ...],  # type: ignore[no-untyped-def]
+                                  message: str) -> None:
+    run = bdi("tournament", *arguments, "--out", str(tmp_path / "t"))
+    assert run.code == 2 and message in run.err, run.err
+    assert not (tmp_path / "t" / "results.jsonl").exists()
