@@ -40,6 +40,8 @@ class Play:
 
     def frame(self, ball: tuple[float, float, float, float], *events: Event,
               touch: tuple[str, int] | None = None) -> None:
+        if events:  # a restart: the world the frame reports is the one after it
+            self.last, ball = None, (0.0, 0.0, 0.0, 0.0)
         if touch is not None:
             self.touches += 1
             self.last = touch

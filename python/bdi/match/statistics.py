@@ -166,6 +166,10 @@ class StatisticsCollector:
 
     def observe(self, report: FrameReport) -> None:
         world, stats, dt = report.world, self.stats, self.config.frame_time
+        # the events first: a goal or a restart happened during the frame, and the world
+        # this frame reports is already the one after it (the ball back at the centre)
+        for event in report.events:
+            self._event(event)
         stats.seconds += dt
         stats.frames += 1
         ball = world.ball
@@ -186,8 +190,6 @@ class StatisticsCollector:
                                and math.hypot(ball.x - p.x, ball.y - p.y) < CROWD_DISTANCE)
         if self._at_wall(ball.x, ball.y):
             stats.wall_seconds += dt
-        for event in report.events:
-            self._event(event)
 
     def _touched(self, robot: Robot) -> None:
         """A robot touched the ball: it ends a pass attempt (completed when a teammate of the
