@@ -6,9 +6,10 @@
 % ---- Desires -------------------------------------------------------------------
 % With the ball in their half and a clear way to goal: score.
 desire(score, 30) :- hasBall(me), pos(Z, _, me), attacking(Z), not pathBlocked(goal).
-% Contest every ball outside our half that none of us has; while the ball is in
-% our half the striker waits up the field for the defenders' long clearances.
-desire(getBall, 25) :- not ballInOurHalf, not weHaveBall, not lost(ball).
+% Contest every ball that none of us has, in our half too: a striker that waited
+% up the field for the defenders' clearances left two of us against three there
+% (the README's "Tournaments" has the measurements).
+desire(getBall, 25) :- not weHaveBall, not lost(ball).
 % Attack with the ball whatever the score (the paper only attacks when losing).
 desire(attack, 12) :- hasBall(me).
 desire(attack, 10) :- hasBall(X), teamMate(X).
