@@ -64,17 +64,18 @@ def test_striker_goes_for_a_loose_ball_in_their_half() -> None:
     assert within(m, 150, lambda r: distance_to_ball(m, BLUE, 1) < 0.14) is not None
 
 
-def test_striker_waits_up_the_field_while_the_ball_is_in_our_half() -> None:
+def test_striker_contests_a_ball_in_our_half_too() -> None:
     m = situation(blue=STRIKER)
     m.place_ball(-0.8, -0.4)
-    assert within(m, 5, selects(m, BLUE, 1, "goto(opArea,center)")) is not None
+    assert within(m, 5, selects(m, BLUE, 1, "shoot")) is not None
 
 
 def test_striker_scores_against_statues() -> None:
     m = situation(blue=STRIKER)
     m.place(BLUE, 1, 0.1, 0.0, 0.0)
     m.place_ball(0.35, 0.05)
-    assert within(m, 600, lambda r: any(e.kind == "goal" and e.team == BLUE
+    # the statues' keeper guards (its first save ends in a stuck ball and a restart)
+    assert within(m, 1200, lambda r: any(e.kind == "goal" and e.team == BLUE
                                         for e in r.events)) is not None
 
 
@@ -115,11 +116,11 @@ def test_defender_clears_a_ball_in_its_lane() -> None:
 
 def test_defender_marks_the_opponent_with_the_ball() -> None:
     m = situation(blue=DEFENDERS, yellow="baseline")
-    m.place(YELLOW, 1, -0.55, 0.35, math.pi)
-    m.place_ball(-0.66, 0.35)  # at the front of yellow 1, in our half, in the left lane
-    m.place(BLUE, 2, -0.75, 0.2, 0.0)  # the left defender is nearest: it goes for the ball
-    m.place(BLUE, 3, -1.0, -0.3, 0.0)  # the right defender, away from it, marks the carrier
-    assert within(m, 3, selects(m, BLUE, 3, "mark(o1)")) is not None
+    m.place(YELLOW, 1, -0.55, -0.35, math.pi)
+    m.place_ball(-0.66, -0.35)  # at the front of yellow 1, in our half, in the right lane
+    m.place(BLUE, 3, -0.75, -0.2, 0.0)  # the right defender (the last man) goes for the ball
+    m.place(BLUE, 2, -1.0, 0.3, 0.0)  # the left defender, away from it, marks the carrier
+    assert within(m, 3, selects(m, BLUE, 2, "mark(o1)")) is not None
 
 
 def test_baseline_chasers_always_shoot() -> None:
@@ -134,13 +135,15 @@ def test_baseline_chasers_always_shoot() -> None:
 
 
 def test_a_plan_that_succeeds_stops_being_the_running_plan() -> None:
-    m = situation(blue=STRIKER)
-    m.place_ball(-0.8, -0.4)  # the striker goes to wait at the centre of their area
-    striker = m.agent(BLUE, 1)
-    index = m.agents.index(striker)
+    m = situation(blue=DEFENDERS)
+    m.place(BLUE, 2, -0.3, 0.0, math.pi)  # the ball far up the field, a statue nearer it:
+    m.place_ball(0.9, -0.3)  # the left defender goes to cover its lane in our area
+    defender = m.agent(BLUE, 2)
+    index = m.agents.index(defender)
+    assert within(m, 5, selects(m, BLUE, 2, "goto(myArea,left)")) is not None
     done = within(m, 400, lambda r: r.steps[index].status == "succeeded")
     assert done is not None
-    assert striker.planner.running is None  # the next cycle sees no running plan
+    assert defender.planner.running is None  # the next cycle sees no running plan
     report = m.step()
     assert report.steps[index].cycle is not None and report.steps[index].cycle.sent
 
