@@ -11,7 +11,8 @@ from bdi.bench.suite import VARIANTS, BenchConfig, run, table
 
 def test_a_tiny_benchmark_run(tmp_path: Path) -> None:
     config = BenchConfig(cycles=20, warmup=5, fresh_cycles=5, sizes=(10,), scaling_cycles=10,
-                         stability_cycles=2000, world_seconds=1.0, match_seconds=1.0)
+                         stability_cycles=2000, world_seconds=1.0, match_seconds=1.0,
+                         tournament_pairs=1, tournament_half_seconds=1.0)
     results = run(config, say=lambda _: None)
     agents = results["agents"]
     assert "examples/paper" in agents and "paper/1-striker" in agents
@@ -25,8 +26,11 @@ def test_a_tiny_benchmark_run(tmp_path: Path) -> None:
     assert point["size"] == 10 and point["ground_s"] > 0 and isinstance(point["prolog"], dict)
     assert results["stability"]["late"]["cycle"] == 2000
     assert results["speed"]["match_every_frame"] > 0
+    tournament = results["tournament"]
+    assert tournament["matches"] == 2 and tournament["same_scores"]
+    assert all(tournament["runs"][w]["matches_per_minute"] > 0 for w in ("0", "1", "2"))
     assert {g["goal"] for g in results["goals"]} >= {
         "multishot at least 10x faster than a fresh Control"}
     text = table(results)
-    assert "paper/1-striker" in text and "Goals" in text
+    assert "paper/1-striker" in text and "Goals" in text and "Tournament throughput" in text
     json.dumps(results)  # what make bench writes

@@ -11,7 +11,7 @@ import pytest
 
 from bdi.errors import BdiError
 from bdi.tournament import ResultsFile, TeamBundle, TournamentSpec, play_match, standing
-from bdi.tournament.plan import CRASH_ONCE
+from bdi.tournament.plan import CRASH_ONCE, code_digest
 
 SHORT = ("--pairs", "2", "--halves", "1", "--half-seconds", "4", "--first-seed", "3")
 
@@ -45,6 +45,7 @@ def test_a_tournament_on_ray_survives_a_dead_worker_resumes_and_equals_one_proce
         assert {r["blue"]["team"], r["yellow"]["team"]} == {"paper", "baseline"}
         assert r["blue"]["team"] == ("baseline" if r["swapped"] else "paper")
         assert len(r["blue"]["hash"]) == 64 and r["half_seconds"] == 4.0
+        assert r["code"] == code_digest()
         assert sum(r["score"].values()) == len(r["goals"])
         assert {"possession", "passes_attempted", "crowding"} <= set(r["statistics"])
     assert [line.split(":")[0] for line in run.err.splitlines() if line.startswith("pair")] == [
@@ -76,7 +77,8 @@ RECORD = {"seed": 3, "swapped": False, "league": "paper", "halves": 1, "half_sec
 def _line(**changes: object) -> str:
     spec = _spec()
     record = {**RECORD, "blue": {"team": "paper", "hash": spec.a.digest},
-              "yellow": {"team": "baseline", "hash": spec.b.digest}, **changes}
+              "yellow": {"team": "baseline", "hash": spec.b.digest}, "code": spec.code,
+              **changes}
     return json.dumps(record)
 
 
@@ -89,6 +91,8 @@ BAD_RESULTS = [  # the file's text, the line the message points at, what it says
      "yellow was 'zonal' in this match, 'baseline' in this tournament"),
     (_line(blue={"team": "paper", "hash": "ab" * 32}) + "\n", 1,
      "team 'paper' was played with other rule files (content abababababab..."),
+    (_line(code="cd" * 32) + "\n", 1,
+     "this match was played by another version of the code (its digest cdcdcdcdcdcd..."),
 ]
 
 

@@ -285,8 +285,10 @@ class Guard(Plan):
     Side on, it moves at once, without turning, and what it pushes goes along the line, not
     over it: turning on the spot sweeps its corners (0.129 m from its centre) over a line it
     stands 0.11 m in front of, and a ball there with them. So it turns only to come back to
-    the rail. A loose ball near and in front of it, it charges, away from the goal; a ball
-    near and level with it or behind it, it leaves alone, standing still. It runs until
+    the rail. A ball that comes at the goal from in front it turns to face while the ball is
+    still too far to be swept; a ball near and in front of it that is loose, or that it faces,
+    it pushes out, away from the goal; a ball near and level with it or behind it, it leaves
+    alone, standing still. It runs until
     something else is chosen."""
 
     timeout = float("inf")
@@ -295,6 +297,8 @@ class Guard(Plan):
     LEVEL = 0.02  # m: a near ball less than this in front of the keeper's centre is level
     CHARGE = 0.15  # m: how far through the ball the keeper charges it
     LOOSE = 0.25  # m/s: a ball slower than this is loose, for the keeper to charge
+    FACING = 0.6  # rad: a ball within this of the keeper's heading is one it can push out
+    FACE_AT = 0.55  # m: a ball coming from in front nearer than this, the keeper faces
     SPEED = 0.5  # m/s along the rail
     STEER = 0.3  # rad: the most the keeper steers off the rail's direction to correct x
 
@@ -318,14 +322,24 @@ class Guard(Plan):
                 # the ball is beside the keeper or between it and the goal line: whatever the
                 # keeper did would push it in, and a ball left alone seldom rolls in
                 return STOP, Status.RUNNING
-            if ball.velocity.length < self.LOOSE:
-                # a loose ball in front: charge it, away from the goal's centre, before an
-                # opponent pushes it and the keeper into the goal (turning sweeps it sideways,
-                # not in). A ball rolling at it, it blocks side on, from the rail.
+            facing = abs(wrap_angle((ball.point - me.point).angle - me.theta))
+            if ball.velocity.length < self.LOOSE or facing < self.FACING:
+                # a loose ball in front, or one it faces: push it out, away from the goal's
+                # centre, before an opponent pushes it and the keeper into the goal (turning
+                # sweeps it sideways, not in). A ball rolling at its side, it blocks, standing.
                 away = unit(ball.point - geo.own_goal())
                 action, _ = drive_to(me, ball.point + away * self.CHARGE, CRUISE,
                                      tolerance=0.02)
                 return action, Status.RUNNING
+        if ball is not None and (ball.point - me.point).length < self.FACE_AT and \
+                ball.point.x > me.point.x + self.NEAR / 2 and ball.velocity.x < 0:
+            # the ball comes at the goal from in front: face it while it is still too far to
+            # be swept, so as to push it out (side on, an opponent behind it pushes the
+            # keeper into the goal)
+            toward = (ball.point - me.point).angle
+            if abs(wrap_angle(toward - me.theta)) > self.FACING / 2:
+                return turn_toward(me, toward), Status.RUNNING
+            return STOP, Status.RUNNING
         # the rail's direction nearer the robot's heading: +y or -y
         heading = math.pi / 2 if math.sin(me.theta) >= 0 else -math.pi / 2
         off = abs(me.point.x - rail)

@@ -10,16 +10,21 @@ began, and editing a rule during a tournament changes nothing in it.
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import os
 import tempfile
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
 from typing import Any
 
+import clingo
+
+import soccersim
 from soccersim.frame import BLUE, YELLOW
 
+from .. import paths
 from ..errors import BdiError
 from ..language.sources import check_sources
 from ..match import Faults, MatchOptions, play
@@ -28,6 +33,32 @@ from ..match.teams import team_folder, team_roles
 #: the environment variable a test sets to a file name: the first match a worker starts while
 #: that file does not exist creates it and kills the worker's process (as a crash would)
 CRASH_ONCE = "BDI_TOURNAMENT_CRASH_ONCE"
+
+
+#: the parts of this package that decide how a match is played (with the world and the
+#: deliberation encoding); the tools, the benchmarks and the command line do not
+_PLAYING = ("compiler.py", "symbols.py", "paths.py", "language", "engine", "executive", "match")
+
+
+@functools.cache
+def code_digest() -> str:
+    """The SHA-256 of everything besides the teams' rule files that decides a match: the
+    Python that plays it (this package's playing parts and the world), the deliberation
+    encoding and clingo's version. A tournament's matches must all be played by one code."""
+    package = Path(__file__).resolve().parent.parent
+    files: list[tuple[str, Path]] = []
+    for part in _PLAYING:
+        where = package / part
+        found = [where] if where.is_file() else sorted(where.rglob("*.py"))
+        files += [(f"bdi/{f.relative_to(package)}", f) for f in found]
+    world = Path(soccersim.__file__).resolve().parent
+    files += [(f"soccersim/{f.relative_to(world)}", f) for f in sorted(world.rglob("*.py"))]
+    engine = paths.ENGINE_ENTRY.parent
+    files += [(f"asp/engine/{f.name}", f) for f in sorted(engine.glob("*.lp"))]
+    h = hashlib.sha256(str(clingo.__version__).encode() + b"\0")
+    for name, path in files:
+        h.update(name.encode() + b"\0" + path.read_bytes() + b"\0")
+    return h.hexdigest()
 
 
 @dataclass(frozen=True)
@@ -101,6 +132,8 @@ class TournamentSpec:
     sprt: tuple[float, float] | None = None
     alpha: float = 0.05
     beta: float = 0.05
+    #: the code every match must be played by (code_digest)
+    code: str = field(default_factory=code_digest)
 
     def matches(self) -> list[MatchSpec]:
         """Every match, pair by pair: the seed with A as blue, then with A as yellow."""
@@ -164,4 +197,4 @@ def play_match(spec: MatchSpec) -> dict[str, Any]:
             **t.conditions(),
             "score": {BLUE: result.score[BLUE], YELLOW: result.score[YELLOW]},
             "goals": goals, "statistics": result.statistics.to_json(),
-            "wall_seconds": round(result.wall_seconds, 2)}
+            "code": code_digest(), "wall_seconds": round(result.wall_seconds, 2)}

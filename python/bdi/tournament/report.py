@@ -69,7 +69,8 @@ def summary_json(tournament: Tournament) -> dict[str, Any]:
     return {
         "a": {"team": spec.a.name, "hash": spec.a.digest},
         "b": {"team": spec.b.name, "hash": spec.b.digest},
-        **spec.conditions(), "first_seed": spec.first_seed, "max_pairs": spec.pairs,
+        **spec.conditions(), "code": spec.code, "first_seed": spec.first_seed,
+        "max_pairs": spec.pairs,
         "pairs": len(current.pairs), "matches": 2 * len(current.pairs),
         "wins": current.wins, "draws": current.draws, "losses": current.losses,
         "goals": {"for": current.goals_for, "against": current.goals_against},

@@ -76,6 +76,10 @@ class ResultsFile:
                 raise BdiError.single("results", f"this match was played with {name} "
                                       f"{record.get(name)!r}, this tournament has {value!r}: "
                                       f"{advice}", at)
+        if record.get("code") != spec.code:
+            raise BdiError.single("results", "this match was played by another version of the "
+                                  f"code (its digest {str(record.get('code'))[:12]}..., this "
+                                  f"code's {spec.code[:12]}...): {advice}", at)
         a, b = (spec.b, spec.a) if record["swapped"] else (spec.a, spec.b)
         for colour, team in ((BLUE, a), (YELLOW, b)):
             played = record[colour]

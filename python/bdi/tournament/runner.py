@@ -145,7 +145,11 @@ class Tournament:
             while todo or runner.pending():
                 while todo and runner.pending() < 2 * runner.workers:
                     runner.submit(todo.pop(0))
-                _, record = runner.next_result()
+                match, record = runner.next_result()
+                if record.get("code") != spec.code:
+                    raise TournamentError(f"the match of {match.describe()} was played by "
+                                          "other code than this tournament's (a worker with "
+                                          "another version of the package)")
                 results.add(record)
                 self.played += 1
                 current = standing(spec, results.records)
