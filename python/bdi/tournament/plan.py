@@ -19,12 +19,10 @@ from functools import cached_property
 from pathlib import Path
 from typing import Any
 
-import clingo
-
 import soccersim
 from soccersim.frame import BLUE, YELLOW
 
-from .. import paths
+from ..compiler import engine_fingerprint
 from ..errors import BdiError
 from ..language.sources import check_sources
 from ..match import Faults, MatchOptions, play
@@ -53,9 +51,8 @@ def code_digest() -> str:
         files += [(f"bdi/{f.relative_to(package)}", f) for f in found]
     world = Path(soccersim.__file__).resolve().parent
     files += [(f"soccersim/{f.relative_to(world)}", f) for f in sorted(world.rglob("*.py"))]
-    engine = paths.ENGINE_ENTRY.parent
-    files += [(f"asp/engine/{f.name}", f) for f in sorted(engine.glob("*.lp"))]
-    h = hashlib.sha256(str(clingo.__version__).encode() + b"\0")
+    fingerprint = engine_fingerprint()  # clingo's version and the encoding's content
+    h = hashlib.sha256("".join(f"{k}={v}\0" for k, v in sorted(fingerprint.items())).encode())
     for name, path in files:
         h.update(name.encode() + b"\0" + path.read_bytes() + b"\0")
     return h.hexdigest()

@@ -91,14 +91,14 @@ class ResultsFile:
                                       f"rule files (content {str(played.get('hash'))[:12]}..., "
                                       f"now {team.digest[:12]}...): {advice}", at)
 
-    def add(self, record: Record) -> None:
-        key = (int(record["seed"]), bool(record["swapped"]))
+    def add(self, result: Record) -> None:
+        key = (int(result["seed"]), bool(result["swapped"]))
         if key in self.records:
             return
-        self.records[key] = record
+        self.records[key] = result
         if self.path is not None:
             with self.path.open("a", encoding="utf-8") as file:
-                file.write(json.dumps(record, sort_keys=True) + "\n")
+                file.write(json.dumps(result, sort_keys=True) + "\n")
 
 
 def match_score(record: Record, colour: str) -> float:
