@@ -135,7 +135,10 @@ def test_the_standing_counts_pairs_in_seed_order_only() -> None:
     current = standing(spec, records)  # seed 4 is missing: seed 5 waits for it
     assert [p.seed for p in current.pairs] == [3] and current.pairs[0].score == 1.5
     records[(4, False)], records[(4, True)] = record(4, False, 0, 0), record(4, True, 3, 0)
+    went_on = standing(spec, records, current)  # from the last standing, as the runner does
     current = standing(spec, records)
+    assert went_on.pairs == current.pairs and went_on.history == current.history
+    assert went_on.statistics.to_json() == current.statistics.to_json()
     assert [p.score for p in current.pairs] == [1.5, 0.5, 1.0]
     assert (current.wins, current.draws, current.losses) == (2, 2, 2)
     assert (current.goals_for, current.goals_against) == (4, 5)

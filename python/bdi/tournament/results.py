@@ -138,7 +138,15 @@ class Standing:
     pairs: list[PairResult] = field(default_factory=list)
     history: list[Point] = field(default_factory=list)
     verdict: str | None = None  # "H0", "H1" or "open" with --sprt
-    statistics: SoccerStatistics = field(default_factory=SoccerStatistics)
+
+    @property
+    def statistics(self) -> SoccerStatistics:
+        """The soccer statistics of the matches counted, summed in team A's colours."""
+        total = SoccerStatistics()
+        for pair in self.pairs:
+            total.add(SoccerStatistics.from_json(pair.first["statistics"]))
+            total.add(SoccerStatistics.from_json(pair.second["statistics"]).swapped())
+        return total
 
     @property
     def matches(self) -> list[tuple[Record, str]]:
@@ -193,17 +201,22 @@ class Standing:
         return self.decided or len(self.pairs) == self.spec.pairs
 
 
-def standing(spec: TournamentSpec, records: dict[tuple[int, bool], Record]) -> Standing:
-    """The standing of the pairs counted (see the module's comment)."""
+def standing(spec: TournamentSpec, records: dict[tuple[int, bool], Record],
+             previous: Standing | None = None) -> Standing:
+    """The standing of the pairs counted (see the module's comment). Given the ``previous``
+    standing of the same records (which only ever grow), it goes on from there instead of
+    counting every pair again: the Elo and the LLR of each new pair only."""
+    if previous is not None and previous.finished:
+        return previous
     result = Standing(spec, verdict=None if spec.sprt is None else "open")
-    for i in range(spec.pairs):
+    if previous is not None:
+        result.pairs, result.history = list(previous.pairs), list(previous.history)
+    for i in range(len(result.pairs), spec.pairs):
         seed = spec.first_seed + i
         first, second = records.get((seed, False)), records.get((seed, True))
         if first is None or second is None:
             break
         result.pairs.append(PairResult(seed, first, second))
-        result.statistics.add(SoccerStatistics.from_json(first["statistics"]))
-        result.statistics.add(SoccerStatistics.from_json(second["statistics"]).swapped())
         elo, low, high = result.elo
         result.history.append(Point(len(result.pairs), elo, low, high, result.llr))
         if spec.sprt is not None:

@@ -152,7 +152,7 @@ class Tournament:
                                           "another version of the package)")
                 results.add(record)
                 self.played += 1
-                current = standing(spec, results.records)
+                current = standing(spec, results.records, current)
                 for point, pair in zip(current.history[shown:], current.pairs[shown:],
                                        strict=True):
                     self._say(progress_line(current, point, pair.seed, pair.score))
