@@ -168,11 +168,15 @@ def test_the_reference_that_does_not_answer_is_stopped(bdi, tmp_path: Path) -> N
 
 
 def test_the_reference_dies_with_its_parent(tmp_path: Path) -> None:
-    """`bdi compare` killed by SIGTERM (or anything else) takes its swipl with it."""
+    """`bdi compare` killed by SIGTERM (or anything else) takes its swipl with it, and
+    leaves no temporary folder behind."""
     agent = nonterminating(tmp_path)
+    scratch = tmp_path / "tmp"
+    scratch.mkdir()
     parent = subprocess.Popen([*BDI, "compare", str(agent), "--timeout", "600"],
                               cwd=paths.ROOT, stdout=subprocess.DEVNULL,
-                              stderr=subprocess.DEVNULL)
+                              stderr=subprocess.DEVNULL,
+                              env={**os.environ, "TMPDIR": str(scratch)})
     deadline = time.monotonic() + 8
     swipl: set[int] = set()
     while not swipl and time.monotonic() < deadline:
@@ -182,7 +186,8 @@ def test_the_reference_dies_with_its_parent(tmp_path: Path) -> None:
     assert swipl, "swipl did not start"
     time.sleep(0.5)  # it is computing now
     parent.send_signal(signal.SIGTERM)
-    parent.wait(timeout=5)
+    assert parent.wait(timeout=5) == 128 + signal.SIGTERM
+    assert list(scratch.iterdir()) == []
     deadline = time.monotonic() + 5
     while any(Path(f"/proc/{pid}").exists() and _state(pid) != "Z" for pid in swipl) and \
             time.monotonic() < deadline:

@@ -12,8 +12,10 @@ import io
 import json
 import math
 import os
+import signal
 import sys
 import tempfile
+import threading
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import TextIO
@@ -536,7 +538,17 @@ def _standard_input(args: argparse.Namespace, folder: Path) -> dict[str, str]:
     return {str(path): STDIN_NAME}
 
 
+class Terminated(BaseException):
+    """SIGTERM arrived: unwind, so that temporary files and child processes are cleaned up."""
+
+
+def _terminate(signum: int, frame: object) -> None:
+    raise Terminated
+
+
 def main(argv: Sequence[str] | None = None) -> int:
+    if threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGTERM, _terminate)
     parser = build_parser()
     args, extra = parser.parse_known_args(argv)
     if extra:  # an unknown option: the subcommand's usage, not the top level's
@@ -559,6 +571,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return EXIT_INTERNAL
         except KeyboardInterrupt:
             return 130
+        except Terminated:
+            return 128 + signal.SIGTERM
         except Exception as exc:  # an internal fault, not bad input: still no traceback
             if os.environ.get("BDI_TRACEBACK"):
                 raise

@@ -161,7 +161,9 @@ class PrologProcess:
     def __enter__(self) -> PrologProcess:
         return self
 
-    def __exit__(self, *exc: object) -> None:
+    def __exit__(self, kind: type[BaseException] | None, *rest: object) -> None:
+        if kind is not None:  # unwinding (an error, SIGTERM): no point waiting for a reply
+            self.kill()
         self.close()
 
 
