@@ -21,7 +21,7 @@ from enum import StrEnum
 import clingo
 from pymunk import Vec2d
 
-from soccersim.actions import STOP, BasicAction, Motion, backward
+from soccersim.actions import STOP, BasicAction, Motion, backward, forward
 from soccersim.frame import wrap_angle
 
 from .control import (
@@ -194,11 +194,35 @@ class Shoot(BallPlan):
     timeout = 10.0
     rolling_deceleration = 0.35  # m/s^2, the league's ball on felt (sim/soccersim/config.py)
 
+    KEEPER_ZONE = 0.35  # m: an opponent this near the middle of their goal line keeps it
+    SWITCH = 0.05  # m: how far their keeper must come to the chosen side to change it
+
+    def __init__(self, term: clingo.Symbol, context: Context) -> None:
+        super().__init__(term, context)
+        self.side: float | None = None  # +1 or -1: the half of the mouth aimed at
+
     def aim(self, me: Seen, ball: Seen) -> Vec2d | None:
-        goal = self.context.view.geometry.their_goal()
-        # aim inside the mouth, on the side of the ball
-        half = self.context.view.geometry.field.goal_width / 2 - 0.08
-        return Vec2d(goal.x + 0.1, max(-half, min(half, ball.point.y * 0.5)))
+        geo = self.context.view.geometry
+        goal = geo.their_goal()
+        half = geo.field.goal_width / 2 - 0.08  # inside the mouth, clear of the posts
+        keeper = self._their_keeper(goal)
+        if keeper is None:  # an open goal: on the side of the ball
+            return Vec2d(goal.x + 0.1, max(-half, min(half, ball.point.y * 0.5)))
+        # the half of the mouth their keeper is not in; kept until the keeper comes to it
+        if self.side is None or keeper.y * self.side > self.SWITCH:
+            self.side = -1.0 if keeper.y > 0 else 1.0
+        return Vec2d(goal.x + 0.1, self.side * half)
+
+    def _their_keeper(self, goal: Vec2d) -> Vec2d | None:
+        """Where the opponent nearest the middle of their goal line stands, if it keeps it."""
+        view = self.context.view
+        best: Vec2d | None = None
+        for key in view.robot_keys():
+            seen = None if key[0] == view.team else view.seen_robot(key)
+            if seen is not None and (seen.point - goal).length < self.KEEPER_ZONE and \
+                    (best is None or (seen.point - goal).length < (best - goal).length):
+                best = seen.point
+        return best
 
     def done(self, me: Seen, ball: Seen, aim: Vec2d) -> Status | None:
         toward = ball.velocity.dot(unit(aim - ball.point))
@@ -301,6 +325,7 @@ class Guard(Plan):
     FACE_AT = 0.55  # m: a ball coming from in front nearer than this, the keeper faces
     SPEED = 0.5  # m/s along the rail
     STEER = 0.3  # rad: the most the keeper steers off the rail's direction to correct x
+    SWEEP = 0.16  # m: a ball nearer its centre than this its corners sweep when it turns
 
     def act(self, me: Seen) -> tuple[BasicAction, Status]:
         geo = self.context.view.geometry
@@ -316,19 +341,24 @@ class Guard(Plan):
         else:
             y = ball.point.y * 0.6
         target = Vec2d(rail, max(-half, min(half, y)))
-        near = ball is not None and (ball.point - me.point).length < self.NEAR
+        # a ball near it and in its penalty area is the keeper's; it never follows one out
+        near = ball is not None and (ball.point - me.point).length < self.NEAR and \
+            ball.point.x < geo.own_goal().x + geo.field.penalty_depth
         if near and ball is not None:
             if ball.point.x < me.point.x + self.LEVEL:
                 # the ball is beside the keeper or between it and the goal line: whatever the
                 # keeper did would push it in, and a ball left alone seldom rolls in
                 return STOP, Status.RUNNING
-            facing = abs(wrap_angle((ball.point - me.point).angle - me.theta))
+            toward = ball.point - me.point
+            facing = abs(wrap_angle(toward.angle - me.theta))
+            if toward.length < self.SWEEP:
+                # within reach of its corners: turning would sweep it, so only straight on
+                ahead = facing < self.FACING and math.cos(me.theta) > 0.3
+                return (forward(CRUISE) if ahead else STOP), Status.RUNNING
             if ball.velocity.length < self.LOOSE or facing < self.FACING:
-                # a loose ball in front, or one it faces: push it out, away from the goal's
-                # centre, before an opponent pushes it and the keeper into the goal (turning
-                # sweeps it sideways, not in). A ball rolling at its side, it blocks, standing.
-                away = unit(ball.point - geo.own_goal())
-                action, _ = drive_to(me, ball.point + away * self.CHARGE, CRUISE,
+                # a loose ball in front, or one it faces: push it out, from where the keeper
+                # stands through the ball, before an opponent comes to push it in
+                action, _ = drive_to(me, ball.point + unit(toward) * self.CHARGE, CRUISE,
                                      tolerance=0.02)
                 return action, Status.RUNNING
         if ball is not None and (ball.point - me.point).length < self.FACE_AT and \
@@ -336,9 +366,9 @@ class Guard(Plan):
             # the ball comes at the goal from in front: face it while it is still too far to
             # be swept, so as to push it out (side on, an opponent behind it pushes the
             # keeper into the goal)
-            toward = (ball.point - me.point).angle
-            if abs(wrap_angle(toward - me.theta)) > self.FACING / 2:
-                return turn_toward(me, toward), Status.RUNNING
+            bearing = (ball.point - me.point).angle
+            if abs(wrap_angle(bearing - me.theta)) > self.FACING / 2:
+                return turn_toward(me, bearing), Status.RUNNING
             return STOP, Status.RUNNING
         # the rail's direction nearer the robot's heading: +y or -y
         heading = math.pi / 2 if math.sin(me.theta) >= 0 else -math.pi / 2

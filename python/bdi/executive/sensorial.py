@@ -136,7 +136,7 @@ class TeamView:
     def seen_robot(self, key: Key) -> Seen | None:
         return self._seen(self.robots.get(key), rolling=False)
 
-    def keys(self) -> list[Key]:
+    def robot_keys(self) -> list[Key]:
         return [(t, n) for t in (self.team, other_team(self.team)) for n in range(self.players)]
 
     # -- names, relative to one agent
@@ -154,7 +154,8 @@ class TeamView:
         atoms: list[clingo.Symbol] = []
         zone, lane = geo.zone, geo.lane
         if self._frame is None:  # the first agent of the frame: update() cleared it
-            self._frame = (self.seen_ball(), {key: self.seen_robot(key) for key in self.keys()})
+            self._frame = (self.seen_ball(),
+                           {key: self.seen_robot(key) for key in self.robot_keys()})
         ball, robots = self._frame
         ball_name = "ball"
         # where everything is, or that it is stale or lost
