@@ -114,13 +114,13 @@ def test_defender_clears_a_ball_in_its_lane() -> None:
     assert within(m, 300, lambda r: m.sim.world.ball_state().x > -0.35) is not None
 
 
-def test_defender_marks_the_opponent_with_the_ball() -> None:
+def test_defender_marks_an_opponent_in_its_part_of_our_area() -> None:
     m = situation(blue=DEFENDERS, yellow="baseline")
-    m.place(YELLOW, 1, -0.55, -0.35, math.pi)
-    m.place_ball(-0.66, -0.35)  # at the front of yellow 1, in our half, in the right lane
-    m.place(BLUE, 3, -0.75, -0.2, 0.0)  # the right defender (the last man) goes for the ball
-    m.place(BLUE, 2, -1.0, 0.3, 0.0)  # the left defender, away from it, marks the carrier
-    assert within(m, 3, selects(m, BLUE, 2, "mark(o1)")) is not None
+    m.place_ball(0.9, 0.3)  # up the field: the left defender goes for it, the last man stays
+    m.place(YELLOW, 1, -0.55, -0.35, math.pi)  # an opponent in our area, in the right lane
+    m.place(BLUE, 3, -0.75, -0.2, 0.0)  # the right defender marks it
+    assert within(m, 3, selects(m, BLUE, 3, "mark(o1)")) is not None
+    assert within(m, 3, selects(m, BLUE, 2, "shoot")) is not None
 
 
 def test_baseline_chasers_always_shoot() -> None:
@@ -136,11 +136,11 @@ def test_baseline_chasers_always_shoot() -> None:
 
 def test_a_plan_that_succeeds_stops_being_the_running_plan() -> None:
     m = situation(blue=DEFENDERS)
-    m.place(BLUE, 2, -0.3, 0.0, math.pi)  # the ball far up the field, a statue nearer it:
-    m.place_ball(0.9, -0.3)  # the left defender goes to cover its lane in our area
-    defender = m.agent(BLUE, 2)
+    m.place(BLUE, 3, -0.3, 0.0, math.pi)  # the ball far up the field: the right defender,
+    m.place_ball(0.9, -0.3)  # the last man, goes to cover its lane in our area
+    defender = m.agent(BLUE, 3)
     index = m.agents.index(defender)
-    assert within(m, 5, selects(m, BLUE, 2, "goto(myArea,left)")) is not None
+    assert within(m, 5, selects(m, BLUE, 3, "goto(myArea,right)")) is not None
     done = within(m, 400, lambda r: r.steps[index].status == "succeeded")
     assert done is not None
     assert defender.planner.running is None  # the next cycle sees no running plan

@@ -1,10 +1,9 @@
-% The left defender. Besides defending, it goes for the ball anywhere when it is
-% the nearest of us to it, or near it; otherwise it leaves the ball to the
-% striker: two of us chasing one ball up the field get in each other's way. The
-% right defender always stays back.
+% The left defender. Besides defending, it goes for the ball anywhere: beside the
+% striker, two of us contest every ball (measured against the baseline, 20 pairs
+% of 60-s halves: goals 29 - 23, Elo +0, where going only when nearest or near
+% gave 17 - 30, Elo -70). The right defender always stays back.
 #const myLane = left.
 #include "../defender.lp".
 
-desire(getBall, 22) :- closestMate(me), not lost(ball).
-desire(getBall, 21) :- ballDist(me, near), not lost(ball).
+desire(getBall, 22) :- not lost(ball).
 #include "../chase.lp".
