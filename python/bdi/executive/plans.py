@@ -216,13 +216,10 @@ class Shoot(BallPlan):
     def _their_keeper(self, goal: Vec2d) -> Vec2d | None:
         """Where the opponent nearest the middle of their goal line stands, if it keeps it."""
         view = self.context.view
-        best: Vec2d | None = None
-        for key in view.robot_keys():
-            seen = None if key[0] == view.team else view.seen_robot(key)
-            if seen is not None and (seen.point - goal).length < self.KEEPER_ZONE and \
-                    (best is None or (seen.point - goal).length < (best - goal).length):
-                best = seen.point
-        return best
+        seen = (view.seen_robot(key) for key in view.robot_keys() if key[0] != view.team)
+        near = [r.point for r in seen if r is not None
+                and (r.point - goal).length < self.KEEPER_ZONE]
+        return min(near, key=lambda point: (point - goal).length, default=None)
 
     def done(self, me: Seen, ball: Seen, aim: Vec2d) -> Status | None:
         toward = ball.velocity.dot(unit(aim - ball.point))
@@ -310,10 +307,11 @@ class Guard(Plan):
     over it: turning on the spot sweeps its corners (0.129 m from its centre) over a line it
     stands 0.11 m in front of, and a ball there with them. So it turns only to come back to
     the rail. A ball that comes at the goal from in front it turns to face while the ball is
-    still too far to be swept; a ball near and in front of it that is loose, or that it faces,
-    it pushes out, away from the goal; a ball near and level with it or behind it, it leaves
-    alone, standing still. It runs until
-    something else is chosen."""
+    still too far to be swept. A ball near it and inside its penalty area's depth is its own
+    (it never follows one out): level with it or behind it, it leaves it alone, standing
+    still; within its corners' reach it never turns, driving straight on only when the ball is
+    ahead and it faces the field; farther, a loose ball or one it faces it pushes out, from
+    where it stands through the ball. It runs until something else is chosen."""
 
     timeout = float("inf")
     RAIL = 0.11  # m from the goal line to the keeper's centre
@@ -341,15 +339,15 @@ class Guard(Plan):
         else:
             y = ball.point.y * 0.6
         target = Vec2d(rail, max(-half, min(half, y)))
+        toward = None if ball is None else ball.point - me.point
         # a ball near it and in its penalty area is the keeper's; it never follows one out
-        near = ball is not None and (ball.point - me.point).length < self.NEAR and \
+        near = ball is not None and toward is not None and toward.length < self.NEAR and \
             ball.point.x < geo.own_goal().x + geo.field.penalty_depth
-        if near and ball is not None:
+        if near and ball is not None and toward is not None:
             if ball.point.x < me.point.x + self.LEVEL:
                 # the ball is beside the keeper or between it and the goal line: whatever the
                 # keeper did would push it in, and a ball left alone seldom rolls in
                 return STOP, Status.RUNNING
-            toward = ball.point - me.point
             facing = abs(wrap_angle(toward.angle - me.theta))
             if toward.length < self.SWEEP:
                 # within reach of its corners: turning would sweep it, so only straight on
@@ -361,12 +359,12 @@ class Guard(Plan):
                 action, _ = drive_to(me, ball.point + unit(toward) * self.CHARGE, CRUISE,
                                      tolerance=0.02)
                 return action, Status.RUNNING
-        if ball is not None and (ball.point - me.point).length < self.FACE_AT and \
+        if ball is not None and toward is not None and toward.length < self.FACE_AT and \
                 ball.point.x > me.point.x + self.NEAR / 2 and ball.velocity.x < 0:
             # the ball comes at the goal from in front: face it while it is still too far to
             # be swept, so as to push it out (side on, an opponent behind it pushes the
             # keeper into the goal)
-            bearing = (ball.point - me.point).angle
+            bearing = toward.angle
             if abs(wrap_angle(bearing - me.theta)) > self.FACING / 2:
                 return turn_toward(me, bearing), Status.RUNNING
             return STOP, Status.RUNNING
