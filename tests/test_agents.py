@@ -10,8 +10,10 @@ from collections.abc import Callable
 from dataclasses import replace
 
 import pytest
+from pymunk import Vec2d
 
 from bdi import paths
+from bdi.executive.control import Bounds, wall_push
 from bdi.executive.plans import PLAN_TYPES
 from bdi.match import FrameReport, Match, MatchOptions
 from bdi.tools.check import read_plan_library
@@ -166,3 +168,48 @@ def test_after_a_restart_the_striker_goes_straight_for_the_ball() -> None:
 
 def test_the_executive_implements_exactly_the_plan_library() -> None:
     assert set(PLAN_TYPES) == read_plan_library(paths.PLAN_LIBRARY)
+
+
+@pytest.mark.parametrize("ball, aim, pushed_to, line", [
+    ((0.0, 0.0), (1.47, 0.0), None, None),  # room all round: no wall push
+    ((0.3, 0.7), (1.47, 0.0), (0.9, 0.7), None),  # along the side wall, forward
+    ((0.3, -0.7), (-1.47, 0.0), (-0.3, -0.7), None),  # along it, backward
+    ((-1.35, 0.24), (1.37, 0.3), (-1.35, 0.84), (-1.285, 0.0)),  # our end: away from the middle
+    ((-1.35, -0.1), (1.37, 0.3), (-1.35, -0.7), (-1.285, 0.0)),
+    ((1.3, 0.1), (1.47, 0.17), None, None),  # their end, aiming into it: room behind
+    ((1.35, 0.64), (1.47, 0.17), (1.35, 0.04), (1.285, 0.0)),  # their corner: to the mouth
+    ((-1.35, 0.64), (1.47, 0.17), (-0.75, 0.64), None),  # our corner: along the side
+])
+def test_wall_push(ball: tuple[float, float], aim: tuple[float, float],
+                   pushed_to: tuple[float, float] | None,
+                   line: tuple[float, float] | None) -> None:
+    push = wall_push(Vec2d(*ball), Vec2d(*aim), Bounds(1.37, 0.7625))
+    if pushed_to is None:
+        assert push is None
+        return
+    assert push is not None
+    assert push.aim.x == pytest.approx(pushed_to[0]) and push.aim.y == pytest.approx(pushed_to[1])
+    if line is None:  # along a side wall: from the clamped spot behind the ball
+        assert push.hug is None
+        return
+    # along an end wall, on a line: its coordinate across the wall is fixed, the other kept
+    assert push.hug is not None
+    on_line = push.hug(Vec2d(0.0, 0.0))
+    assert on_line.x == pytest.approx(line[0]) and on_line.y == pytest.approx(line[1])
+
+
+@pytest.mark.parametrize("ball_y, robot, keeper_y", [
+    (0.24, (-1.28, 0.33, -1.47), -0.6),  # seed 3 v the baseline, 34 s: the ball at the post
+    (0.18, (-1.22, 0.06, 1.5), -0.6),  # on the middle's side of the ball, facing away
+    (0.24, (-1.22, 0.12, 1.5), 0.0),  # the same, the keeper in the middle of the goal
+])
+def test_defender_does_not_push_a_ball_on_our_goal_line_in(
+        ball_y: float, robot: tuple[float, float, float], keeper_y: float) -> None:
+    # no room behind the ball toward their goal: it goes along the line, away from the middle,
+    # or stays until the referee restarts it; circling it used to push it over the line
+    m = situation(blue=DEFENDERS)
+    m.place(BLUE, 0, -1.26, keeper_y, math.pi / 2)
+    m.place(BLUE, 2, *robot)
+    m.place(BLUE, 3, -0.3, -0.5, 0.0)
+    m.place_ball(-1.36, ball_y)
+    assert within(m, 300, lambda r: any(e.kind == "goal" for e in r.events)) is None

@@ -8,6 +8,7 @@ relative to the robot (a rotation of the frame does not change them).
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from pymunk import Vec2d
@@ -31,6 +32,9 @@ CAREFUL = 0.25  # m/s: when dribbling, or close to the target
 TURN = 0.25  # m/s per wheel when turning on the spot
 BALL_OFFSET = 0.105  # m from a robot's centre to the ball held between its prongs
 WHEEL_BASE = 0.12  # m between the wheels (the league's robots: sim/soccersim/config.py)
+WALL_REACH = 0.16  # m: no room behind a ball this near a wall (a robot's centre keeps 0.13 m off)
+WALL_HUG = 0.085  # m from a wall to the centre of a robot driving along it (half its width)
+TURN_CLEAR = 0.2  # m from the ball: a robot turning this far off cannot sweep it (0.129 + 0.021)
 
 
 def _quantised(action: BasicAction) -> BasicAction:
@@ -103,13 +107,41 @@ class Bounds:
         return self.clamp(p) == p
 
 
-def wall_aim(ball: Vec2d, aim: Vec2d, bounds: Bounds) -> Vec2d:
-    """Near a side wall the robot cannot get behind the ball on the line to the aim: push it
-    along the wall instead, toward the aim's end of the field."""
-    if bounds.half_width - abs(ball.y) > 0.16:
-        return aim
-    ahead = 1.0 if aim.x >= ball.x else -1.0
-    return Vec2d(ball.x + ahead * 0.6, ball.y)
+@dataclass(frozen=True)
+class WallPush:
+    """A push along a wall the ball lies against: the aim moved along the wall, and for an end
+    wall the line the robot's centre drives on, parallel to the wall and near enough for its
+    front to meet the ball (the rest of the field keeps a robot's centre ``Bounds.margin`` off
+    a wall, so that it can turn; driving straight along the wall it needs only half its
+    width). Along a side wall the robot pushes from the spot behind the ball, clamped off the
+    wall, with a prong."""
+
+    aim: Vec2d
+    #: a point moved onto the robot's line along the wall; None: the usual spot behind the
+    #: ball, clamped off the wall, and an off-centre push from there
+    hug: Callable[[Vec2d], Vec2d] | None
+
+
+def wall_push(ball: Vec2d, aim: Vec2d, bounds: Bounds) -> WallPush | None:
+    """Against a wall the robot cannot get behind the ball on the line to an aim away from
+    that wall, so the ball goes along the wall instead. Near an end wall, aiming away from it
+    (our end): along that wall away from the goal's middle (never toward the mouth: circling
+    the ball to get behind it pushed it in). In a corner of the end aimed at (theirs): along
+    the end wall toward the goal's middle. Near a side wall, and in the other corners: along
+    the side wall, toward the aim's end."""
+    end = 1.0 if ball.x >= 0 else -1.0
+    at_end = bounds.half_length - abs(ball.x) <= WALL_REACH
+    at_side = bounds.half_width - abs(ball.y) <= WALL_REACH
+    into_end = (aim.x - ball.x) * end >= 0
+    if at_end and (into_end if at_side else not into_end):
+        middle = -1.0 if ball.y >= 0 else 1.0
+        along = middle if into_end else -middle
+        x = end * (bounds.half_length - WALL_HUG)
+        return WallPush(Vec2d(ball.x, ball.y + along * 0.6), lambda p: Vec2d(x, p.y))
+    if at_side:
+        ahead = 1.0 if aim.x >= ball.x else -1.0
+        return WallPush(Vec2d(ball.x + ahead * 0.6, ball.y), None)
+    return None
 
 
 def push_toward(me: Seen, ball: Vec2d, aim: Vec2d, speed: float, bounds: Bounds,
@@ -119,18 +151,27 @@ def push_toward(me: Seen, ball: Vec2d, aim: Vec2d, speed: float, bounds: Bounds,
 
     Behind the ball: go to the spot just behind it, turn to the aim, drive through. Anywhere
     else: first to a point beside and behind the ball (on the side with room), which puts the
-    robot behind it."""
-    aim = wall_aim(ball, aim, bounds)
+    robot behind it. Against an end wall (``wall_push``): the spot is farther back, where the
+    robot can turn without sweeping the ball, and it drives through along the wall."""
+    along_wall = wall_push(ball, aim, bounds)
+    if along_wall is not None:
+        aim = along_wall.aim
     u = unit(aim - ball)
     rel = me.point - ball
     along, lateral = rel.dot(u), u.cross(rel)
-    ideal = behind(ball, aim, BALL_OFFSET + 0.05)
-    spot = bounds.clamp(ideal)
-    slack = 0.06 + (ideal - spot).length  # against a wall, push off-centre with a prong
+    if along_wall is None or along_wall.hug is None:
+        ideal = behind(ball, aim, BALL_OFFSET + 0.05)
+        spot = bounds.clamp(ideal)
+        through = spot + u * 0.4
+        slack = 0.06 + (ideal - spot).length  # off a wall's corner, push off-centre
+    else:
+        spot = bounds.clamp(behind(ball, aim, TURN_CLEAR))
+        through = along_wall.hug(ball + u * 0.4)
+        slack = abs(u.cross(spot - ball)) + 0.04
     if along < -0.05:
         aligned = abs(wrap_angle(u.angle - me.theta)) < 0.5
         if aligned and abs(lateral) < slack:
-            action, _ = drive_to(me, spot + u * 0.4, speed, tolerance=0.0)
+            action, _ = drive_to(me, through, speed, tolerance=0.0)
             return action, True
         if (spot - me.point).length < 0.05:
             return turn_toward(me, u.angle), False
