@@ -27,6 +27,7 @@ from soccersim.packets import VisionPacket
 
 from .geometry import FieldGeometry
 from .names import Key, robot_name
+from .tracker import ObjectTracker, TrackerConfig
 
 F = clingo.Function
 
@@ -48,6 +49,9 @@ class SensorialConfig:
     mid: float = 0.70  # ... mid below this, far beyond
     moving_speed: float = 0.15  # m/s along x for ballMoving
     blocking_distance: float = 0.12  # m from the straight way for pathBlocked
+    #: estimate positions and velocities with a Kalman filter per object (bdi.executive.
+    #: tracker) instead of taking the camera's: for a vision server that gives no velocities
+    tracker: TrackerConfig | None = None
 
 
 @dataclass
@@ -94,6 +98,8 @@ class TeamView:
         self._frame: tuple[Seen | None, dict[Key, Seen | None]] | None = None
         #: images taken before this time show the field before a restart moved everything
         self._restarted_at = -math.inf
+        tracking = self.config.tracker
+        self.tracker = None if tracking is None else ObjectTracker(tracking)
 
     # -- the world model
     def update(self, packet: VisionPacket | None, now: float) -> None:
@@ -102,14 +108,22 @@ class TeamView:
         self._frame = None
         if packet is None or packet.timestamp < self._restarted_at:
             return
-        d = self.d
+        d, t = self.d, packet.timestamp
         if packet.ball is not None:
             b = packet.ball
-            self.ball = Estimate(d * b.x, d * b.y, 0.0, d * b.vx, d * b.vy, packet.timestamp)
+            x, y, vx, vy = b.x, b.y, b.vx, b.vy
+            if self.tracker is not None:
+                track = self.tracker.observe("ball", t, x, y, ball=True)
+                x, y, vx, vy = track.x, track.y, track.vx, track.vy
+            self.ball = Estimate(d * x, d * y, 0.0, d * vx, d * vy, t)
         for r in packet.robots:
-            theta = r.theta if d > 0 else wrap_angle(r.theta + math.pi)
-            self.robots[(r.team, r.number)] = Estimate(d * r.x, d * r.y, theta, d * r.vx,
-                                                       d * r.vy, packet.timestamp)
+            x, y, theta, vx, vy = r.x, r.y, r.theta, r.vx, r.vy
+            if self.tracker is not None:
+                track = self.tracker.observe((r.team, r.number), t, x, y, theta)
+                x, y, theta, vx, vy = track.x, track.y, track.theta, track.vx, track.vy
+            if d < 0:
+                theta = wrap_angle(theta + math.pi)
+            self.robots[(r.team, r.number)] = Estimate(d * x, d * y, theta, d * vx, d * vy, t)
 
     def restart(self, at: float) -> None:
         """The referee put the ball and the robots back in place at time ``at``: what the
@@ -117,6 +131,8 @@ class TeamView:
         their way, the camera's delay) are ignored, as they show the field before the move."""
         self.ball = None
         self.robots.clear()
+        if self.tracker is not None:
+            self.tracker.forget()
         self._restarted_at = at
 
     def _seen(self, e: Estimate | None, rolling: bool) -> Seen | None:
