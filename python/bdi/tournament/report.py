@@ -113,9 +113,12 @@ def write_plot(current: Standing, path: Path) -> None:
     elo_axis.fill_between(pairs, low, high, alpha=0.25, label="95% interval")
     elo_axis.plot(pairs, clip, marker=".", label="Elo estimate")
     if spec.sprt is not None:
-        for bound, name in zip(spec.sprt, ("elo0", "elo1"), strict=True):
+        # elo0 under its line, elo1 over its own: the two are close on this axis's scale
+        for bound, name, side in zip(spec.sprt, ("elo0", "elo1"), ("top", "bottom"),
+                                     strict=True):
             elo_axis.axhline(bound, linestyle="--", linewidth=0.8, color="grey")
-            elo_axis.annotate(name, (pairs[-1] if pairs else 1, bound), fontsize=8)
+            elo_axis.annotate(name, (pairs[-1] if pairs else 1, bound), fontsize=8,
+                              ha="right", va=side)
     elo_axis.xaxis.set_major_locator(MaxNLocator(integer=True))
     elo_axis.set_xlabel("pairs played")
     elo_axis.set_ylabel(f"Elo of {spec.a.name} over {spec.b.name}")
