@@ -8,7 +8,10 @@ import math
 import numpy as np
 import pytest
 
+from bdi.executive.sensorial import SensorialConfig
 from bdi.executive.tracker import ObjectTracker, TrackerConfig
+from bdi.match import Match, MatchOptions
+from soccersim import BLUE
 
 FPS = 30.0
 NOISE = 0.003
@@ -101,10 +104,6 @@ def test_time_going_back_starts_a_new_track() -> None:
 
 def test_a_tracked_match_estimates_the_velocities_the_camera_gives() -> None:
     # the paper league's camera gives velocities too: the tracker, ignoring them, must agree
-    from bdi.executive.sensorial import SensorialConfig
-    from bdi.match import Match, MatchOptions
-    from soccersim import BLUE
-
     m = Match(MatchOptions(seed=5, halves=1, half_seconds=12.0,
                            sensorial=SensorialConfig(tracker=TrackerConfig())))
     ball_errors, robot_errors = [], []

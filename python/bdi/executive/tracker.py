@@ -42,13 +42,14 @@ class TrackerConfig:
     robot_acceleration: float = 2.0  # m/s^2: of a robot
     angular_acceleration: float = 20.0  # rad/s^2: of a robot's turning
     initial_speed: float = 1.0  # m/s: the standard deviation of a new track's velocity
+    initial_turn_rate: float = math.tau  # rad/s: that of a new track's angular velocity
     reset_after: int = 3  # rejected detections in a row that restart the track there
 
 
 @dataclass
 class _LinearTrack:
-    """A constant-velocity Kalman filter over ``dims`` coordinates and their rates: the state
-    is (p_1..p_n, v_1..v_n)."""
+    """A constant-velocity Kalman filter over n coordinates and their rates: the state is
+    (p_1..p_n, v_1..v_n)."""
 
     x: Matrix  # the state
     p: Matrix  # its covariance
@@ -57,11 +58,11 @@ class _LinearTrack:
     rejected: int = 0  # detections rejected since the last one taken
 
     @classmethod
-    def start(cls, position: Matrix, time: float, noise: float, speed: float) -> _LinearTrack:
-        """A new track at ``position``, at rest, its velocity unknown to about ``speed``."""
+    def start(cls, position: Matrix, time: float, noise: float, rate: float) -> _LinearTrack:
+        """A new track at ``position``, at rest, its rates unknown to about ``rate``."""
         n = position.size
         x = np.concatenate([position, np.zeros(n)])
-        p = np.diag([noise ** 2] * n + [speed ** 2] * n)
+        p = np.diag([noise ** 2] * n + [rate ** 2] * n)
         return cls(x, p, time, noise)
 
     def predict(self, time: float, acceleration: float) -> None:
@@ -131,11 +132,11 @@ class ObjectTracker:
         cfg = self.config
         z = np.array([x, y])
         acceleration = cfg.ball_acceleration if ball else cfg.robot_acceleration
-        self._update(self._position, key, z, time, cfg.position_noise, acceleration,
-                     GATE_2D, wrap=False)
+        self._update(self._position, key, z, time, cfg.position_noise, cfg.initial_speed,
+                     acceleration, GATE_2D, wrap=False)
         if theta is not None:
             self._update(self._orientation, key, np.array([theta]), time, cfg.angle_noise,
-                         cfg.angular_acceleration, GATE_1D, wrap=True)
+                         cfg.initial_turn_rate, cfg.angular_acceleration, GATE_1D, wrap=True)
         return self.track(key, time)
 
     def track(self, key: object, time: float) -> Track:
@@ -151,10 +152,13 @@ class ObjectTracker:
         return Track(px + vx * dt, py + vy * dt, theta, vx, vy, omega)
 
     def _update(self, tracks: dict[object, _LinearTrack], key: object, z: Matrix, time: float,
-                noise: float, acceleration: float, gate: float, wrap: bool) -> None:
+                noise: float, rate: float, acceleration: float, gate: float,
+                wrap: bool) -> None:
+        """Take detection ``z`` into ``key``'s track, or start one (its rates unknown to about
+        ``rate``)."""
         track = tracks.get(key)
         if track is None or time < track.time:
-            tracks[key] = self._start(z, time, noise)
+            tracks[key] = _LinearTrack.start(z, time, noise, rate)
             return
         track.predict(time, acceleration)
         y, s_inv, distance = track.innovation(z, wrap)
@@ -167,8 +171,4 @@ class ObjectTracker:
         track.rejected += 1
         if track.rejected >= self.config.reset_after:
             self.resets += 1
-            tracks[key] = self._start(z, time, noise)
-
-    def _start(self, z: Matrix, time: float, noise: float) -> _LinearTrack:
-        speed = self.config.initial_speed if z.size == 2 else math.tau
-        return _LinearTrack.start(z, time, noise, speed)
+            tracks[key] = _LinearTrack.start(z, time, noise, rate)
