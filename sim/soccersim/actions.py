@@ -63,6 +63,32 @@ def arc(speed: float, radius: float) -> BasicAction:
 STOP = BasicAction(Motion.STOP)
 
 
+@dataclass(frozen=True)
+class OmniCommand:
+    """What an SSL radio carries to an omni-wheel robot: a velocity in the robot's own frame
+    (``vx`` m/s ahead, ``vy`` m/s to its left, ``omega`` rad/s counter-clockwise), the kicker
+    armed at ``kick_speed`` m/s (0: disarmed; it fires when the ball touches the front),
+    ``chip`` for a chip kick, and whether the dribbler runs."""
+
+    vx: float = 0.0
+    vy: float = 0.0
+    omega: float = 0.0
+    kick_speed: float = 0.0
+    chip: bool = False
+    dribble: bool = False
+
+    def __str__(self) -> str:
+        text = f"move({self.vx:.2f},{self.vy:.2f},{self.omega:.2f})"
+        if self.kick_speed > 0:
+            text += f" {'chip' if self.chip else 'kick'}({self.kick_speed:.1f})"
+        return text + (" dribble" if self.dribble else "")
+
+
+OMNI_STOP = OmniCommand()
+#: a command for either kind of robot
+Command = BasicAction | OmniCommand
+
+
 def wheel_speeds(action: BasicAction, robot: RobotConfig) -> tuple[float, float]:
     """Left and right wheel speeds (m/s) for an action, scaled down together (keeping the
     curvature) when one would exceed the robot's maximum wheel speed."""

@@ -14,9 +14,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .actions import STOP, BasicAction, wheel_speeds
+from .actions import STOP, BasicAction, Command, OmniCommand, wheel_speeds
 from .config import CommandConfig, RobotConfig
-from .world import World
+from .world import OmniRobot, Robot, World
 
 
 @dataclass
@@ -37,13 +37,13 @@ class LinkCounters:
 
 @dataclass
 class _Link:
-    waiting: BasicAction | None = None
+    waiting: Command | None = None
     free_at: float = 0.0  # when the link may transmit again
-    in_flight: deque[tuple[float, BasicAction]] = field(default_factory=deque)
+    in_flight: deque[tuple[float, Command]] = field(default_factory=deque)
     last_heard: float = 0.0
     stopped_by_watchdog: bool = False
     counters: LinkCounters = field(default_factory=LinkCounters)
-    last_action: BasicAction = STOP
+    last_action: Command = STOP
 
 
 class CommandServer:
@@ -51,12 +51,17 @@ class CommandServer:
         self.world = world
         self.config = config
         self.rng = rng
-        self.robot_config: RobotConfig = world.config.robot
+        self.robot_config = world.config.robot
         self.links = {key: _Link() for key in world.robots}
         self.disabled: set[tuple[str, int]] = set()  # robots that stopped responding (faults)
 
-    def send(self, team: str, number: int, action: BasicAction) -> None:
-        """Hand a command to the server for a robot; it goes out when the link allows."""
+    def send(self, team: str, number: int, action: Command) -> None:
+        """Hand a command to the server for a robot; it goes out when the link allows. A
+        differential-drive robot takes basic actions, an omni robot OmniCommands (and STOP)."""
+        robot = self.world.robots[(team, number)]
+        if isinstance(robot, Robot) != isinstance(action, BasicAction) and action != STOP:
+            kind = "a basic action" if isinstance(robot, Robot) else "an OmniCommand"
+            raise ValueError(f"{team}/{number} takes {kind}, not {action}")
         link = self.links[(team, number)]
         link.counters.sent += 1
         if link.waiting is not None:
@@ -85,12 +90,22 @@ class CommandServer:
                 link.last_heard = now
                 link.stopped_by_watchdog = False
                 link.last_action = action
-                robot.command(*wheel_speeds(action, self.robot_config))
+                self._drive(robot, action)
             if not link.stopped_by_watchdog and now - link.last_heard > cfg.watchdog:
                 link.stopped_by_watchdog = True
                 link.counters.watchdog_stops += 1
                 link.last_action = STOP
                 robot.command(0.0, 0.0)
+
+    def _drive(self, robot: Robot | OmniRobot, action: Command) -> None:
+        if isinstance(robot, OmniRobot):
+            if isinstance(action, OmniCommand):
+                robot.command(action.vx, action.vy, action.omega, action.kick_speed,
+                              action.chip, action.dribble)
+            else:
+                robot.command(0.0, 0.0)
+        elif isinstance(action, BasicAction) and isinstance(self.robot_config, RobotConfig):
+            robot.command(*wheel_speeds(action, self.robot_config))
 
     def reset(self, now: float) -> None:
         """At a restart: forget waiting and in-flight commands; the watchdog starts afresh."""

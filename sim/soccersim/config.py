@@ -29,6 +29,10 @@ class FieldConfig:
     penalty_depth: float = 0.35  # penalty area: this deep in front of each goal ...
     penalty_width: float = 0.90  # ... and this wide
     centre_radius: float = 0.25  # centre circle (kick-off)
+    #: m between the field lines and the boundary wall; 0: walls on the lines, with the
+    #: corner bevels and goal boxes of the paper's league. More than 0: a run-off area round
+    #: the field (the ball leaves play over a line) and goals standing free on the goal lines
+    run_off: float = 0.0
 
     @property
     def half_length(self) -> float:
@@ -58,6 +62,30 @@ class RobotConfig:
 
 
 @dataclass(frozen=True)
+class OmniRobotConfig:
+    """A Small Size League robot: a cylinder with a flat front (where its dribbler and kicker
+    are), on omni wheels that drive it in any direction while it turns."""
+
+    radius: float = 0.09  # the rules' 180 mm diameter
+    height: float = 0.15  # the rules' 150 mm
+    front: float = 0.075  # m from the centre to the flat front (the dribbler's bar)
+    mass: float = 2.5  # kg
+    max_speed: float = 3.0  # m/s
+    max_acceleration: float = 3.5  # m/s^2
+    max_angular_speed: float = 10.0  # rad/s
+    max_angular_acceleration: float = 40.0  # rad/s^2
+    drive_force: float = 19.6  # N: omni wheels on carpet, mu about 0.8 x m g
+    turn_torque: float = 1.0  # N m
+    max_kick_speed: float = 6.5  # m/s: the rules' ball speed limit
+    chip_angle: float = 0.785  # rad: a chip kick leaves the floor at 45 degrees
+    kick_reach: float = 0.015  # m: a ball this near the front can be kicked
+    kick_recharge: float = 0.5  # s: the kicker's capacitors recharge
+    dribble_force: float = 1.5  # N: the most the dribbler's spin holds the ball against
+    elasticity: float = 0.3
+    friction: float = 0.3
+
+
+@dataclass(frozen=True)
 class BallConfig:
     radius: float = 0.0214  # an orange golf ball
     mass: float = 0.046
@@ -65,6 +93,11 @@ class BallConfig:
     spin_deceleration: float = 8.0  # rad/s^2, the ball's spin dies out quickly
     elasticity: float = 0.75
     friction: float = 0.3
+    #: m/s^2: a kicked ball first slides on the carpet at this deceleration, until its speed
+    #: has fallen to ``roll_fraction`` of the kick's, and rolls from then on (SSL-Vision's
+    #: two-phase ball model); 0: no sliding phase (the paper league's kit robots push the ball)
+    slide_deceleration: float = 0.0
+    roll_fraction: float = 0.64
 
 
 @dataclass(frozen=True)
@@ -98,6 +131,10 @@ class VisionConfig:
     miss_probability: float = 0.01  # each object, each frame, independently
     drop_probability: float = 0.01  # a whole frame lost
     delay_frames: int = 1  # a packet describes the field this many frames ago
+    #: the server supplies velocities (SSL-Vision does not: the packet's are 0 and it says so)
+    velocities: bool = True
+    #: a ball a robot's dribbler holds is hidden under the robot with this probability a frame
+    held_miss_probability: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -112,7 +149,8 @@ class MatchConfig:
 @dataclass(frozen=True)
 class WorldConfig:
     field: FieldConfig = dataclasses.field(default_factory=FieldConfig)
-    robot: RobotConfig = dataclasses.field(default_factory=RobotConfig)
+    #: the paper league's differential-drive robots, or the SSL's omni-wheel ones
+    robot: RobotConfig | OmniRobotConfig = dataclasses.field(default_factory=RobotConfig)
     ball: BallConfig = dataclasses.field(default_factory=BallConfig)
     physics: PhysicsConfig = dataclasses.field(default_factory=PhysicsConfig)
     command: CommandConfig = dataclasses.field(default_factory=CommandConfig)

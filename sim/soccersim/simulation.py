@@ -9,7 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .actions import BasicAction
+from .actions import Command
 from .command import CommandServer
 from .config import WorldConfig
 from .packets import VisionPacket
@@ -59,7 +59,7 @@ class Simulation:
         """Goals per team so far."""
         return dict(self.referee.score)
 
-    def send(self, team: str, number: int, action: BasicAction) -> None:
+    def send(self, team: str, number: int, action: Command) -> None:
         """The only way to move a robot: a basic action through the command server."""
         self.commands.send(team, number, action)
 

@@ -2,8 +2,11 @@
 
 Each frame it observes the true state and, after ``delay_frames`` frames, publishes what it saw
 with Gaussian noise on position, orientation and velocity; each object is missed with
-``miss_probability``, and a whole frame is lost with ``drop_probability``. All randomness comes
-from the generator it is given, so a seed fixes every packet.
+``miss_probability``, and a whole frame is lost with ``drop_probability``. A server without
+velocities (SSL-Vision) publishes them as 0 (``VisionConfig.velocities``; the tracker of the
+sensorial sub-layer estimates them), and hides a ball a dribbler holds with
+``held_miss_probability``. All randomness comes from the generator it is given, so a seed fixes
+every packet.
 """
 
 from __future__ import annotations
@@ -37,19 +40,30 @@ class VisionServer:
         pos, ang, vel = cfg.position_noise, cfg.angle_noise, cfg.velocity_noise
         b = state.ball
         ball = None
+        if cfg.held_miss_probability > 0 and any(r.holding for r in state.robots) and \
+                rng.random() < cfg.held_miss_probability:
+            missed[0] = True  # under the robot whose dribbler holds it
         if not missed[0]:
             e = noise[0]
-            ball = BallDetection(b.x + pos * e[0], b.y + pos * e[1], b.vx + vel * e[3],
-                                 b.vy + vel * e[4])
+            if cfg.velocities:
+                ball = BallDetection(b.x + pos * e[0], b.y + pos * e[1], b.vx + vel * e[3],
+                                     b.vy + vel * e[4])
+            else:
+                ball = BallDetection(b.x + pos * e[0], b.y + pos * e[1], 0.0, 0.0)
         robots = []
         for i, r in enumerate(state.robots, 1):
             if missed[i]:
                 continue
             p, e = r.pose, noise[i]
-            robots.append(RobotDetection(
-                r.team, r.number, p.x + pos * e[0], p.y + pos * e[1],
-                wrap_angle(p.theta + ang * e[2]), p.vx + vel * e[3], p.vy + vel * e[4],
-                p.omega + vel * e[5]))
+            if cfg.velocities:
+                robots.append(RobotDetection(
+                    r.team, r.number, p.x + pos * e[0], p.y + pos * e[1],
+                    wrap_angle(p.theta + ang * e[2]), p.vx + vel * e[3], p.vy + vel * e[4],
+                    p.omega + vel * e[5]))
+            else:
+                robots.append(RobotDetection(
+                    r.team, r.number, p.x + pos * e[0], p.y + pos * e[1],
+                    wrap_angle(p.theta + ang * e[2]), 0.0, 0.0, 0.0))
         self.frames += 1
         self.missed += int(missed.sum())
         packet = None if dropped else VisionPacket(frame, state.time, ball, tuple(robots))

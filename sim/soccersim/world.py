@@ -9,7 +9,14 @@ is tied to a body that stands for the floor by a pivot joint (linear friction) a
   robot follows its wheels with at most ``drive_force`` / ``turn_torque`` of grip: it
   accelerates, brakes, skids sideways only when pushed hard, and pushes other bodies;
 * the ball's floor body is the static body: the ball rolls, and rolling resistance slows it
-  by ``rolling_deceleration``; it bounces off walls and robots with its elasticity.
+  by ``rolling_deceleration``; it bounces off walls and robots with its elasticity. A kicked
+  ball first slides (``slide_deceleration``) and rolls once it has slowed to
+  ``roll_fraction`` of the kick's speed; a chipped one flies over robots for its flight time.
+
+The paper league's robots are differential-drive (``Robot``); the Small Size League's are
+omni-wheel robots with a kicker and a dribbler (``OmniRobot``): their floor body moves with the
+velocity they are commanded in any direction, and the world kicks a ball at a robot's front
+when its kicker is armed, or holds it there while its dribbler runs.
 
 Units and frame as in config.py (metres, seconds, radians; origin at the centre).
 """
@@ -24,11 +31,15 @@ from typing import Any
 
 import pymunk
 
-from .config import WorldConfig
+from .config import OmniRobotConfig, RobotConfig, WorldConfig
 from .frame import TEAMS, wrap_angle
 
 # collision types, for the referee and for tests
 BALL_TYPE, ROBOT_TYPE, WALL_TYPE = 1, 2, 3
+# collision categories: a chipped ball in flight passes over robots
+ROBOT_CATEGORY = 0b10
+FLYING_BALL = pymunk.ShapeFilter(mask=pymunk.ShapeFilter.ALL_MASKS() ^ ROBOT_CATEGORY)
+GRAVITY = 9.81  # m/s^2, for a chipped ball's flight
 
 # The property accessors of pymunk's Body, taken once: the step loop calls them for every
 # robot at every physics step, and going through pymunk's typing mixin doubles their cost.
@@ -53,8 +64,9 @@ class RobotState:
     team: str
     number: int
     pose: Pose
-    left: float  # actual wheel speeds, m/s
-    right: float
+    left: float = 0.0  # actual wheel speeds, m/s (differential-drive robots)
+    right: float = 0.0
+    holding: bool = False  # its dribbler holds the ball (omni robots)
 
 
 @dataclass(frozen=True)
@@ -76,6 +88,7 @@ class Robot:
 
     def __init__(self, world: World, team: str, number: int) -> None:
         cfg = world.config.robot
+        assert isinstance(cfg, RobotConfig)
         self.team, self.number = team, number
         self.config = cfg
         half = cfg.size / 2
@@ -146,6 +159,111 @@ class Robot:
                                b.angular_velocity), self.left, self.right)
 
 
+def flat_fronted_circle(radius: float, front: float, points: int = 20) -> list[tuple[float, float]]:
+    """The outline of an SSL robot: a circle of ``radius`` cut by a flat front ``front`` m
+    ahead of its centre (counter-clockwise, in the robot's frame, +x ahead)."""
+    half = math.acos(front / radius)  # the angle at which the front meets the circle
+    outline = []
+    for i in range(points + 1):
+        a = half + (2 * math.pi - 2 * half) * i / points
+        outline.append((radius * math.cos(a), radius * math.sin(a)))
+    return outline
+
+
+class OmniRobot:
+    """One omni-wheel robot: commanded a velocity (vx ahead, vy to its left, omega) in its own
+    frame, reached within the acceleration limits; a kicker (flat or chip) and a dribbler at
+    its flat front."""
+
+    def __init__(self, world: World, team: str, number: int) -> None:
+        cfg = world.config.robot
+        assert isinstance(cfg, OmniRobotConfig)
+        self.team, self.number = team, number
+        self.config = cfg
+        self.body = pymunk.Body(cfg.mass, pymunk.moment_for_circle(cfg.mass, 0, cfg.radius))
+        shape = pymunk.Poly(self.body, flat_fronted_circle(cfg.radius, cfg.front))
+        shape.elasticity = cfg.elasticity
+        shape.friction = cfg.friction
+        shape.collision_type = ROBOT_TYPE
+        shape.filter = pymunk.ShapeFilter(categories=ROBOT_CATEGORY)
+        world.shape_owner[shape] = (team, number)
+        self.shapes = [shape]
+        self.floor = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
+        self.grip = pymunk.PivotJoint(self.floor, self.body, (0, 0), (0, 0))
+        self.grip.max_bias = 0
+        self.grip.max_force = cfg.drive_force
+        self.turn = pymunk.GearJoint(self.floor, self.body, 0.0, 1.0)
+        self.turn.max_bias = 0
+        self.turn.max_force = cfg.turn_torque
+        world.space.add(self.body, shape, self.floor, self.grip, self.turn)
+        self.target = (0.0, 0.0, 0.0)  # commanded vx, vy (its frame), omega
+        self.velocity = pymunk.Vec2d(0.0, 0.0)  # the floor body's, in the world's frame
+        self.omega = 0.0
+        self.kick_speed = 0.0  # armed: kick the ball at this speed when it is at the front
+        self.chip = False
+        self.dribbling = False
+        self.kick_ready_at = 0.0  # the kicker has recharged
+
+    def command(self, vx: float, vy: float, omega: float = 0.0, kick_speed: float = 0.0,
+                chip: bool = False, dribble: bool = False) -> None:
+        """Drive at (vx, vy) m/s in the robot's frame and turn at omega rad/s, each bounded;
+        arm the kicker (0: disarmed) and run the dribbler or not."""
+        cfg = self.config
+        speed = math.hypot(vx, vy)
+        if speed > cfg.max_speed:
+            vx, vy = vx * cfg.max_speed / speed, vy * cfg.max_speed / speed
+        top = cfg.max_angular_speed
+        self.target = (vx, vy, max(-top, min(top, omega)))
+        self.kick_speed = max(0.0, min(cfg.max_kick_speed, kick_speed))
+        self.chip = chip
+        self.dribbling = dribble
+
+    def update(self, dt: float) -> None:
+        """The floor body's velocity moves toward the command within the acceleration
+        limits (the command turns with the robot: it is in the robot's frame)."""
+        cfg = self.config
+        vx, vy, omega = self.target
+        angle = _angle(self.body)
+        c, s = math.cos(angle), math.sin(angle)
+        want = pymunk.Vec2d(c * vx - s * vy, s * vx + c * vy)
+        change = want - self.velocity
+        most = cfg.max_acceleration * dt
+        if change.length > most:
+            change = change * (most / change.length)
+        self.velocity += change
+        turn = cfg.max_angular_acceleration * dt
+        self.omega += max(-turn, min(turn, omega - self.omega))
+        _set_velocity(self.floor, self.velocity)
+        _set_angular_velocity(self.floor, self.omega)
+
+    def ball_at_front(self, ball: pymunk.Body, radius: float) -> bool:
+        """Whether the ball touches the flat front (within the kicker's reach)."""
+        cfg = self.config
+        local = self.body.world_to_local(ball.position)
+        half_width = math.sqrt(cfg.radius ** 2 - cfg.front ** 2)
+        return cfg.front <= local.x <= cfg.front + radius + cfg.kick_reach and \
+            abs(local.y) < half_width
+
+    def place(self, x: float, y: float, theta: float) -> None:
+        """Put the robot somewhere, at rest, its kicker disarmed and dribbler off."""
+        for body in (self.body, self.floor):
+            body.position = (x, y)
+            body.angle = theta
+            body.velocity = (0, 0)
+            body.angular_velocity = 0
+        self.target = (0.0, 0.0, 0.0)
+        self.velocity = pymunk.Vec2d(0.0, 0.0)
+        self.omega = 0.0
+        self.kick_speed, self.chip, self.dribbling = 0.0, False, False
+
+    def state(self, holding: bool = False) -> RobotState:
+        b = self.body
+        v = b.velocity
+        return RobotState(self.team, self.number,
+                          Pose(b.position.x, b.position.y, wrap_angle(b.angle), v.x, v.y,
+                               b.angular_velocity), holding=holding)
+
+
 class World:
     """The field, the ball and the robots, stepped at a fixed time step."""
 
@@ -163,10 +281,22 @@ class World:
         self.touches = 0
         self._build_walls()
         self._build_ball()
-        self.robots: dict[tuple[str, int], Robot] = {
-            (team, n): Robot(self, team, n)
+        make = OmniRobot if isinstance(self.config.robot, OmniRobotConfig) else Robot
+        self.robots: dict[tuple[str, int], Robot | OmniRobot] = {
+            (team, n): make(self, team, n)
             for team in TEAMS for n in range(self.config.match.players)
         }
+        #: the omni robots (none in the paper league), whose kickers and dribblers act
+        self.omni = [r for r in self.robots.values() if isinstance(r, OmniRobot)]
+        #: the robot whose dribbler holds the ball, and the joint that holds it
+        self.holder: OmniRobot | None = None
+        self._hold: pymunk.PivotJoint | None = None
+        #: a chipped ball lands at this time (None: on the floor)
+        self._landing_at: float | None = None
+        #: a kicked ball slides until its speed falls to this (None: it rolls)
+        self._roll_below: float | None = None
+        #: kicks so far (flat and chip), for the statistics
+        self.kicks = 0
         self.space.on_collision(BALL_TYPE, ROBOT_TYPE, begin=self._ball_touched)
 
     def _ball_touched(self, arbiter: pymunk.Arbiter, space: pymunk.Space, data: Any) -> None:
@@ -178,6 +308,9 @@ class World:
 
     # -- construction
     def _build_walls(self) -> None:
+        if self.config.field.run_off > 0:
+            self._build_boundary()
+            return
         f, p = self.config.field, self.config.physics
         hl, hw, gw, gd, c, r = (f.half_length, f.half_width, f.goal_width / 2, f.goal_depth,
                                 f.corner, f.wall_radius)
@@ -205,6 +338,29 @@ class World:
             self.walls.append(wall)
         self.space.add(*self.walls)
 
+    def _build_boundary(self) -> None:
+        """A run-off area: boundary walls ``run_off`` beyond the lines, and each goal's two
+        sides and back standing free behind its goal line (their inner faces on the mouth)."""
+        f, p = self.config.field, self.config.physics
+        hl, hw, gw, gd, r = (f.half_length, f.half_width, f.goal_width / 2, f.goal_depth,
+                             f.wall_radius)
+        bx, by = hl + f.run_off + r, hw + f.run_off + r
+        segments = [((-bx, -by), (bx, -by)), ((bx, -by), (bx, by)), ((bx, by), (-bx, by)),
+                    ((-bx, by), (-bx, -by))]
+        for side in (-1, 1):
+            x0, x1 = side * hl, side * (hl + gd + r)
+            segments += [((x0, -gw - r), (x1, -gw - r)), ((x1, -gw - r), (x1, gw + r)),
+                         ((x1, gw + r), (x0, gw + r))]
+        static = self.space.static_body
+        self.walls = []
+        for a, b in segments:
+            wall = pymunk.Segment(static, a, b, r)
+            wall.elasticity = p.wall_elasticity
+            wall.friction = p.wall_friction
+            wall.collision_type = WALL_TYPE
+            self.walls.append(wall)
+        self.space.add(*self.walls)
+
     def _build_ball(self) -> None:
         cfg = self.config.ball
         self.ball = pymunk.Body(cfg.mass, pymunk.moment_for_circle(cfg.mass, 0, cfg.radius))
@@ -219,6 +375,7 @@ class World:
         spin.max_bias = 0
         spin.max_force = self.ball.moment * cfg.spin_deceleration
         self.ball_shape = shape
+        self.rolling = rolling
         self.space.add(self.ball, shape, rolling, spin)
 
     # -- stepping
@@ -227,13 +384,105 @@ class World:
         dt = self.config.physics.step
         for robot in self.robots.values():
             robot.update(dt)
+        if self.omni:
+            self._kick_and_dribble()
         self.space.step(dt)
         self.steps += 1
         self.time = self.steps * dt
+        if self._landing_at is not None or self._roll_below is not None:
+            self._ball_phase()
+
+    # -- kickers, dribblers and the ball's phases (the Small Size League)
+    def _kick_and_dribble(self) -> None:
+        ball, radius = self.ball, self.config.ball.radius
+        flying = self._landing_at is not None
+        for robot in self.omni:
+            wants = robot.kick_speed > 0 or (robot.dribbling and self.holder is None)
+            if not wants or flying or not robot.ball_at_front(ball, radius):
+                continue
+            if robot.kick_speed > 0 and self.time >= robot.kick_ready_at:
+                self._kick(robot)
+                flying = self._landing_at is not None
+            elif robot.dribbling and self.holder is None:
+                self._start_holding(robot)
+        holder = self.holder
+        if holder is not None and self._hold is not None and (
+                not holder.dribbling or
+                (holder.body.local_to_world(self._hold.anchor_a) - ball.position).length >
+                2 * radius):
+            self._stop_holding()
+
+    def _kick(self, robot: OmniRobot) -> None:
+        """The kicker fires: the ball leaves along the robot's heading at the armed speed,
+        flat (sliding, then rolling) or chipped (flying over robots for its flight time)."""
+        cfg = robot.config
+        self._stop_holding()
+        speed = robot.kick_speed
+        heading = pymunk.Vec2d(math.cos(robot.body.angle), math.sin(robot.body.angle))
+        if robot.chip:
+            self.ball.velocity = heading * (speed * math.cos(cfg.chip_angle))
+            self._landing_at = self.time + 2 * speed * math.sin(cfg.chip_angle) / GRAVITY
+            self.ball_shape.filter = FLYING_BALL
+            self.rolling.max_force = 0.0
+            self._roll_below = None
+        else:
+            self.ball.velocity = heading * speed
+            self._start_sliding(speed)
+        robot.kick_speed = 0.0
+        robot.kick_ready_at = self.time + cfg.kick_recharge
+        self.last_touch = (robot.team, robot.number)
+        self.touches += 1
+        self.kicks += 1
+
+    def _start_sliding(self, speed: float) -> None:
+        ball = self.config.ball
+        if ball.slide_deceleration <= 0:
+            return
+        self._roll_below = speed * ball.roll_fraction
+        self.rolling.max_force = ball.mass * ball.slide_deceleration
+
+    def _ball_phase(self) -> None:
+        """A chipped ball lands (and slides on from there); a sliding one starts to roll."""
+        if self._landing_at is not None:
+            if self.time >= self._landing_at - 1e-9:
+                self._landing_at = None
+                self.ball_shape.filter = pymunk.ShapeFilter()
+                self.rolling.max_force = self.config.ball.mass * \
+                    self.config.ball.rolling_deceleration
+                self._start_sliding(self.ball.velocity.length)
+            return
+        if self._roll_below is not None and self.ball.velocity.length <= self._roll_below:
+            self._roll_below = None
+            self.rolling.max_force = self.config.ball.mass * self.config.ball.rolling_deceleration
+
+    def _start_holding(self, robot: OmniRobot) -> None:
+        """The dribbler's spin holds the ball against the front, with at most
+        ``dribble_force``: enough through a turn or a slow move, not against a sprint."""
+        cfg, radius = robot.config, self.config.ball.radius
+        joint = pymunk.PivotJoint(robot.body, self.ball, (cfg.front + radius, 0.0), (0.0, 0.0))
+        joint.max_force = cfg.dribble_force
+        joint.max_bias = 0.5  # m/s: how fast it pulls the ball back into place
+        joint.collide_bodies = True
+        self.space.add(joint)
+        self.holder, self._hold = robot, joint
+
+    def _stop_holding(self) -> None:
+        if self._hold is not None:
+            self.space.remove(self._hold)
+        self.holder, self._hold = None, None
+
+    def _reset_ball_phase(self) -> None:
+        self._stop_holding()
+        if self._landing_at is not None:
+            self.ball_shape.filter = pymunk.ShapeFilter()
+        self._landing_at = self._roll_below = None
+        self.rolling.max_force = self.config.ball.mass * self.config.ball.rolling_deceleration
 
     # -- placing things (referee, tests)
     def place_ball(self, x: float, y: float, vx: float = 0.0, vy: float = 0.0) -> None:
         self.last_touch = None
+        if self.omni:
+            self._reset_ball_phase()
         self.ball.position = (x, y)
         self.ball.velocity = (vx, vy)
         self.ball.angular_velocity = 0
@@ -241,6 +490,8 @@ class World:
 
     def place_robot(self, team: str, number: int, x: float, y: float, theta: float) -> None:
         robot = self.robots[(team, number)]
+        if robot is self.holder:
+            self._stop_holding()
         robot.place(x, y, theta)
         self.space.reindex_shapes_for_body(robot.body)
 
@@ -251,6 +502,8 @@ class World:
                     b.angular_velocity)
 
     def state(self) -> WorldState:
-        return WorldState(self.time, self.steps, self.ball_state(),
-                          tuple(r.state() for r in self.robots.values()), self.last_touch,
+        holder = self.holder
+        robots = tuple(r.state() if isinstance(r, Robot) else r.state(r is holder)
+                       for r in self.robots.values())
+        return WorldState(self.time, self.steps, self.ball_state(), robots, self.last_touch,
                           self.touches)

@@ -43,7 +43,7 @@ import numpy as np
 import rerun as rr
 import rerun.blueprint as rrb
 
-from soccersim.config import WorldConfig
+from soccersim.config import RobotConfig, WorldConfig
 
 from ..executive.agent import Step
 from ..executive.geometry import FieldGeometry
@@ -302,7 +302,8 @@ class Recorder:
         self._row("field/ball", "point", frame, now, point=point,
                   radius=self.config.ball.radius, colour=BALL_COLOUR, label="")
         self._trail("field/ball", frame, now, point, BALL_COLOUR)
-        size = self.config.robot.size
+        robot = self.config.robot
+        size = robot.size if isinstance(robot, RobotConfig) else 2 * robot.radius
         poses = {f"{r.team}/{r.number}": r.pose for r in world.robots}
         records = report.records or ({},) * len(report.steps)
         for name, step, record in zip(report.agents, report.steps, records, strict=True):
