@@ -144,6 +144,14 @@ class MatchConfig:
     half_seconds: float = 300.0  # two halves of five minutes
     stuck_seconds: float = 10.0  # the ball moving less than stuck_distance for this long ...
     stuck_distance: float = 0.05  # ... is restarted from the centre
+    #: "paper": the paper league's referee (walls keep the ball in play, kick-offs only);
+    #: "ssl": the Small Size League's game states, restarts when the ball leaves the field,
+    #: and fouls (referee.py's SslReferee)
+    rules: str = "paper"
+    stop_seconds: float = 2.0  # ssl: a stop lasts this long before the restart is taken
+    kick_seconds: float = 10.0  # ssl: a kick-off or free kick not taken by then: play on
+    stop_distance: float = 0.5  # ssl: in stop, and from an opponent's restart, keep this far
+    stop_speed: float = 1.5  # ssl: in stop, robots move at most this fast
 
 
 @dataclass(frozen=True)

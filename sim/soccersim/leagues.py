@@ -42,7 +42,7 @@ def ssl_b() -> WorldConfig:
                             velocity_noise=0.0, miss_probability=0.02, drop_probability=0.005,
                             delay_frames=2, velocities=False, held_miss_probability=0.5),
         match=MatchConfig(players=6, halves=2, half_seconds=300.0, stuck_seconds=10.0,
-                          stuck_distance=0.05),
+                          stuck_distance=0.05, rules="ssl"),
     )
 
 

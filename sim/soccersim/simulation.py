@@ -13,7 +13,7 @@ from .actions import Command
 from .command import CommandServer
 from .config import WorldConfig
 from .packets import VisionPacket
-from .referee import Event, Referee
+from .referee import Event, GameState, SslReferee, make_referee
 from .vision import VisionServer
 from .world import World, WorldState
 
@@ -28,6 +28,8 @@ class Frame:
     packet: VisionPacket | None
     events: tuple[Event, ...]
     state: WorldState  # the true state the camera imaged this frame
+    #: the referee's state of play (the Small Size League's rules; None under the paper's)
+    game_state: GameState | None = None
 
 
 class Simulation:
@@ -41,7 +43,8 @@ class Simulation:
         self.commands = CommandServer(self.world, self.config.command,
                                       np.random.default_rng(command_seed))
         self.vision = VisionServer(self.config.vision, np.random.default_rng(vision_seed))
-        self.referee = Referee(self.world, self.config.match, on_restart=self.commands.reset)
+        self.referee = make_referee(self.world, self.config.match,
+                                    on_restart=self.commands.reset)
         self.frame = 0
         self.start_events = tuple(self.referee.start())
 
@@ -86,12 +89,18 @@ class Simulation:
                 break
         state = self.world.state()
         packet = self._update_vision(state)
-        frame = Frame(self.frame, self.world.time, packet, tuple(events), state)
+        referee = self.referee
+        game_state = referee.state if isinstance(referee, SslReferee) else None
+        frame = Frame(self.frame, self.world.time, packet, tuple(events), state, game_state)
         self.frame += 1
         return frame
 
     def _update_commands(self) -> None:
         self.commands.update(self.world.time)
+        referee = self.referee
+        if isinstance(referee, SslReferee) and referee.halted:
+            for robot in self.world.robots.values():  # halt: every robot brakes
+                robot.command(0.0, 0.0)
 
     def _update_physics(self) -> None:
         self.world.step()
