@@ -10,13 +10,13 @@ running plan into one basic action, which the command pacer hands to the command
 from __future__ import annotations
 
 import time
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Protocol
 
 import clingo
 
-from soccersim.actions import BasicAction
+from soccersim.actions import Command
 
 from ..compiler import CompiledAgent
 from ..engine import (
@@ -31,7 +31,7 @@ from ..engine import (
 from ..engine.budget import Budget
 from .pacing import CommandPacer
 from .planner import PlannerManager
-from .plans import Context
+from .plans import Context, PlanFactory
 from .sensorial import TeamView
 
 
@@ -51,7 +51,7 @@ class Step:
     percept: tuple[clingo.Symbol, ...]
     cycle: Cycle | None  # None when the percept was refused or the solve overran
     status: str  # the running plan's status after its step, or "none"
-    action: BasicAction
+    action: Command
     problem: str = ""
     commanded: bool = False  # the action went to the command server this frame
     was_running: clingo.Symbol | None = None  # the running plan the cycle started from
@@ -84,15 +84,17 @@ class RobotAgent:
     def __init__(self, team: str, number: int, agent: CompiledAgent, view: TeamView, *,
                  pacer: CommandPacer, reuse_unchanged: bool = True,
                  budget: Budget | None = None, watchdog: SolveWatchdog | None = None,
-                 hooks: Sequence[CycleHook] = (), beliefs: bool = False) -> None:
+                 hooks: Sequence[CycleHook] = (), beliefs: bool = False,
+                 plans: Mapping[tuple[str, int], PlanFactory] | None = None) -> None:
         """``budget``: what one cycle may cost (the watchdog interrupts a solve past a
-        wall-clock one); ``beliefs``: read each cycle's actual beliefs (for a recording)."""
+        wall-clock one); ``beliefs``: read each cycle's actual beliefs (for a recording);
+        ``plans``: the league's plan library (None: the paper league's)."""
         self.team, self.number = team, number
         self.agent = agent
         self.deliberator = Deliberator(agent, budget=budget, watchdog=watchdog,
                                        reuse_unchanged=reuse_unchanged, beliefs=beliefs)
         self.view = view
-        self.planner = PlannerManager(Context(view, number))
+        self.planner = PlannerManager(Context(view, number, plans))
         self.pacer = pacer
         self.hooks = list(hooks)
         self.counters = AgentCounters()

@@ -3,7 +3,7 @@ carries them (section 3.1: the command server's rate is bounded by the infrared 
 
 from __future__ import annotations
 
-from soccersim.actions import STOP, BasicAction
+from soccersim.actions import STOP, Command
 
 
 class CommandPacer:
@@ -14,10 +14,10 @@ class CommandPacer:
     def __init__(self, rate: float, keepalive: float) -> None:
         self.interval = 1.0 / rate
         self.keepalive = keepalive
-        self.last: BasicAction | None = None
+        self.last: Command | None = None
         self.sent_at = -1e9
 
-    def offer(self, action: BasicAction, now: float) -> bool:
+    def offer(self, action: Command, now: float) -> bool:
         since = now - self.sent_at
         if since < self.interval - 1e-9:
             return False

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import clingo
 
-from soccersim.actions import STOP, BasicAction
+from soccersim.actions import STOP, Command
 
 from ..engine import Cycle
 from .plans import Context, NoSchematicPlan, Plan, Status, start_plan
@@ -52,7 +52,7 @@ class PlannerManager:
         self.counters.plans_started += 1
         return ""
 
-    def step(self) -> tuple[BasicAction, str]:
+    def step(self) -> tuple[Command, str]:
         """One step of the running plan: its basic action and its status afterwards ("none"
         when no plan runs). A plan that succeeded or failed is no longer the running plan."""
         if self._plan is None:

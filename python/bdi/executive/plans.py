@@ -14,14 +14,14 @@ from __future__ import annotations
 
 import math
 from abc import ABC, abstractmethod
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from enum import StrEnum
 
 import clingo
 from pymunk import Vec2d
 
-from soccersim.actions import STOP, BasicAction, Motion, backward, forward
+from soccersim.actions import STOP, BasicAction, Command, Motion, backward, forward
 from soccersim.frame import wrap_angle
 
 from .control import (
@@ -52,6 +52,9 @@ class Context:
 
     view: TeamView
     me: int
+    #: the plan library the robot's plans come from: its league's (None: the paper league's
+    #: ``PLAN_TYPES``; the Small Size League's is omni_plans.py's ``OMNI_PLAN_TYPES``)
+    library: Mapping[tuple[str, int], PlanFactory] | None = None
 
     @property
     def now(self) -> float:
@@ -87,7 +90,7 @@ class Plan(ABC):
         self._anchor: tuple[float, Vec2d, float] | None = None
         self._backing_until = -1.0
 
-    def step(self) -> tuple[BasicAction, Status]:
+    def step(self) -> tuple[Command, Status]:
         me = self.context.my()
         now = self.context.now
         if me is None:  # we do not even see ourselves: stand still, the plan goes on
@@ -97,7 +100,7 @@ class Plan(ABC):
         if now < self._backing_until:
             return BACK, Status.RUNNING
         action, status = self.act(me)
-        if self._stuck(me, action, now):
+        if isinstance(action, BasicAction) and self._stuck(me, action, now):
             self._backing_until = now + self.BACK_OFF
             return BACK, Status.RUNNING
         return action, status
@@ -119,7 +122,7 @@ class Plan(ABC):
         return False
 
     @abstractmethod
-    def act(self, me: Seen) -> tuple[BasicAction, Status]: ...
+    def act(self, me: Seen) -> tuple[Command, Status]: ...
 
 
 def _name(term: clingo.Symbol, i: int) -> str:
@@ -408,7 +411,9 @@ class Mark(Plan):
         return action, Status.RUNNING
 
 
-PLAN_TYPES: dict[tuple[str, int], Callable[[clingo.Symbol, Context], Plan]] = {
+PlanFactory = Callable[[clingo.Symbol, "Context"], "Plan"]
+
+PLAN_TYPES: dict[tuple[str, int], PlanFactory] = {
     ("goto", 1): GotoObject,
     ("goto", 2): GotoZone,
     ("pass", 1): Pass,
@@ -426,7 +431,8 @@ class NoSchematicPlan(ValueError):
 
 
 def start_plan(term: clingo.Symbol, context: Context) -> Plan:
-    factory = PLAN_TYPES.get((term.name, len(term.arguments)))
+    library = PLAN_TYPES if context.library is None else context.library
+    factory = library.get((term.name, len(term.arguments)))
     if factory is None:
         raise NoSchematicPlan(f"{term}: no schematic plan {term.name}/{len(term.arguments)}")
     return factory(term, context)

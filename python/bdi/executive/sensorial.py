@@ -54,6 +54,16 @@ class SensorialConfig:
     tracker: TrackerConfig | None = None
 
 
+#: each league's sensorial sub-layer: distances scaled to its field and robots; a league whose
+#: camera gives no velocities tracks every object (the Small Size League's SSL-Vision)
+LEAGUE_SENSORIAL: dict[str, SensorialConfig] = {
+    "paper": SensorialConfig(),
+    "ssl-b": SensorialConfig(stale_after=0.1, lost_after=1.0, possession_distance=0.14,
+                             possession_bearing=0.6, near=0.5, mid=1.5, moving_speed=0.3,
+                             blocking_distance=0.2, tracker=TrackerConfig()),
+}
+
+
 @dataclass
 class Estimate:
     """An object's last known state, in the team's frame."""
@@ -98,6 +108,10 @@ class TeamView:
         self._frame: tuple[Seen | None, dict[Key, Seen | None]] | None = None
         #: images taken before this time show the field before a restart moved everything
         self._restarted_at = -math.inf
+        #: the referee's state of play as the team sees it (gameState/1: halt, stop,
+        #: running, ourKickoff, theirKickoff, ourFreeKick, theirFreeKick); None in a league
+        #: without one (the paper's)
+        self.game_state: str | None = None
         tracking = self.config.tracker
         self.tracker = None if tracking is None else ObjectTracker(tracking)
 
@@ -227,7 +241,17 @@ class TeamView:
                 if blocked(mine.point, point, others, cfg.blocking_distance):
                     atoms.append(atom("pathBlocked", target))
         atoms.append(atom("losing" if ours < theirs else "winning" if ours > theirs else "tied"))
+        if self.game_state is not None:
+            atoms.append(atom("gameState", self.game_state))
         return atoms
+
+    def referee(self, kind: str, team: str | None) -> None:
+        """Take the referee's state of play (referee.py's GameState kind and team)."""
+        if kind in ("kickoff", "free_kick"):
+            whose = "our" if team == self.team else "their"
+            self.game_state = whose + ("Kickoff" if kind == "kickoff" else "FreeKick")
+        else:
+            self.game_state = kind
 
     def _holder(self, robots: dict[Key, Seen | None], ball: Seen,
                 distances: dict[Key, float]) -> Key | None:

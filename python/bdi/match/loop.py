@@ -11,25 +11,27 @@ from __future__ import annotations
 
 import time
 from collections import Counter
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from soccersim import BLUE, YELLOW, Simulation
-from soccersim.config import MatchConfig, WorldConfig
+from soccersim import BLUE, YELLOW, Simulation, league
+from soccersim.config import WorldConfig
 from soccersim.frame import other_team
 from soccersim.packets import VisionPacket
 from soccersim.referee import Event
 from soccersim.world import WorldState
 
+from .. import paths
 from ..compiler import DEFAULT_GROUND_LIMIT, CompiledAgent, compile_agent, engine_fingerprint
 from ..engine import SolveWatchdog
 from ..engine.budget import Budget, ConflictBudget, WallClockBudget
 from ..executive.agent import RobotAgent, Step
+from ..executive.omni_plans import OMNI_PLAN_TYPES
 from ..executive.pacing import CommandPacer
-from ..executive.sensorial import SensorialConfig, TeamView
+from ..executive.sensorial import LEAGUE_SENSORIAL, SensorialConfig, TeamView
 from ..latency import summarize
 from ..progress import bar
 from ..symbols import SymbolText
@@ -47,6 +49,8 @@ if TYPE_CHECKING:
 class MatchOptions:
     blue: str = "paper"
     yellow: str = "baseline"
+    #: the league (soccersim.leagues): paper, or ssl-b (the Small Size League's Division B)
+    league: str = "paper"
     seed: int = 0
     halves: int = 2
     half_seconds: float = 300.0
@@ -107,21 +111,25 @@ class Match:
         """``beliefs``: every agent reads its actual beliefs every cycle (a recording shows
         them; it costs time)."""
         self.options = options
-        base = options.faults.world(options.world or WorldConfig())
-        self.config = base.with_(match=MatchConfig(
-            players=options.players, halves=options.halves, half_seconds=options.half_seconds,
-            stuck_seconds=base.match.stuck_seconds, stuck_distance=base.match.stuck_distance))
+        ssl = options.league != "paper"
+        base = options.faults.world(options.world or league(options.league))
+        self.config = base.with_(match=replace(
+            base.match, players=options.players, halves=options.halves,
+            half_seconds=options.half_seconds))
         self.roles = {team: team_roles(name, options.players)
                       for team, name in ((BLUE, options.blue), (YELLOW, options.yellow))}
+        # a league other than the paper's adds to the percept's vocabulary (asp/executive)
+        interface = [relative(paths.EXECUTIVE_DIR / f"{options.league}.lp")] if ssl else []
         compiled: dict[Path, CompiledAgent] = {}
         for files in self.roles.values():
             for path in files:
                 if path not in compiled:
-                    compiled[path] = compile_agent([relative(path)],
+                    compiled[path] = compile_agent([relative(path), *interface],
                                                    ground_limit=options.ground_limit)
         self.sim = Simulation(self.config, seed=options.seed)
-        self.views = {team: TeamView(team, self.config.field, options.players,
-                                     options.sensorial) for team in (BLUE, YELLOW)}
+        sensorial = options.sensorial or LEAGUE_SENSORIAL[options.league]
+        self.views = {team: TeamView(team, self.config.field, options.players, sensorial)
+                      for team in (BLUE, YELLOW)}
         link = self.config.command
         budget = options.budget(self.config.frame_time)
         self.watchdog = SolveWatchdog() if isinstance(budget, WallClockBudget) else None
@@ -129,7 +137,8 @@ class Match:
             RobotAgent(team, n, compiled[path], self.views[team],
                        pacer=CommandPacer(link.max_rate, keepalive=link.watchdog / 2),
                        reuse_unchanged=options.reuse_unchanged, budget=budget,
-                       watchdog=self.watchdog, beliefs=beliefs)
+                       watchdog=self.watchdog, beliefs=beliefs,
+                       plans=OMNI_PLAN_TYPES if ssl else None)
             for team in (BLUE, YELLOW) for n, path in enumerate(self.roles[team])]
         self.names = tuple(a.name for a in self.agents)
         #: the stall faults installed, by agent
@@ -172,6 +181,8 @@ class Match:
         self._restart(frame.events, frame.time)
         for view in self.views.values():
             view.update(frame.packet, frame.time)
+            if frame.game_state is not None:
+                view.referee(frame.game_state.kind, frame.game_state.team)
         score = sim.score
         steps = []
         for agent in self.agents:
@@ -198,7 +209,7 @@ class Match:
     def _restart(self, events: tuple[Event, ...], now: float) -> None:
         """At a kick-off or a stuck-ball restart the referee moved everything: every team
         forgets what its camera saw before, every robot forgets its plan."""
-        restarts = [e.time for e in events if e.kind in ("kickoff", "stuck")]
+        restarts = [e.time for e in events if e.kind in ("kickoff", "stuck", "out")]
         if not restarts:
             return
         for view in self.views.values():
@@ -260,11 +271,15 @@ class Match:
         files on disk are still those the match was played with)."""
         o = self.options
         files = {a.name: list(a.agent.program.files) for a in self.agents}
-        return {"trace": "bdi match", "blue": o.blue, "yellow": o.yellow, "seed": o.seed,
-                "halves": o.halves, "half_seconds": o.half_seconds, "players": o.players,
-                "faults": o.faults.describe(), "agents": files,
-                "sources": {a.name: source_hashes(a.agent.program) for a in self.agents},
-                "engine": engine_fingerprint()}
+        header: dict[str, Any] = {
+            "trace": "bdi match", "blue": o.blue, "yellow": o.yellow, "seed": o.seed,
+            "halves": o.halves, "half_seconds": o.half_seconds, "players": o.players,
+            "faults": o.faults.describe(), "agents": files,
+            "sources": {a.name: source_hashes(a.agent.program) for a in self.agents},
+            "engine": engine_fingerprint()}
+        if o.league != "paper":  # the paper league's traces stay as they were
+            header = {"trace": "bdi match", "league": o.league, **header}
+        return header
 
     def result(self, wall: float) -> MatchResult:
         sim = self.sim

@@ -1,0 +1,3 @@
+% The right wing (six a side only; wing.lp).
+#const myLane = right.
+#include "../wing.lp".

@@ -1,0 +1,396 @@
+"""The Small Size League's plan library: the same schematic plans as plans.py (the names and
+arities of asp/executive/plans.lp), for omni-wheel robots with a kicker and a dribbler.
+
+A plan step gives one ``OmniCommand``: a velocity in the robot's frame, a heading to turn to,
+the kicker armed or not, the dribbler on or off. Every motion goes through ``Mover``, which
+keeps the league's rules whatever the plan wants: nothing moves in halt; in stop, and at the
+opponents' kick-off or free kick, a robot keeps ``KEEP_OFF`` from the ball and moves at most
+``STOP_SPEED``; a field player stays out of both defence areas. Positions are in the team's
+frame (attacking toward +x), as the sensorial sub-layer gives them.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import clingo
+from pymunk import Vec2d
+
+from soccersim.actions import OMNI_STOP, OmniCommand
+from soccersim.frame import wrap_angle
+
+from .geometry import LANES, ZONES, unit
+from .plans import Context, Plan, PlanFactory, Status, _name
+from .sensorial import Seen
+
+FRONT = 0.0965  # m from a robot's centre to the centre of a ball touching its front
+CRUISE = 2.0  # m/s
+BRAKE = 2.5  # m/s^2: the speed profile slows down to arrive at rest
+TURN_GAIN, TURN_MAX = 6.0, 6.0  # rad/s per rad of heading error; the most it turns at
+STOP_SPEED = 1.2  # m/s: under the rules' 1.5 in stop
+KEEP_OFF = 0.62  # m from the ball in stop: over the rules' 0.5, with the robot's radius
+AVOID = 0.42  # m: robots nearer than this push the path aside
+KICK_LINE = 0.03  # m off the line to the aim that still counts as behind the ball
+KICK_HEADING = 0.08  # rad off the aim that still counts as facing it
+#: game states (team-relative, the percept's gameState/1) in which the ball is not ours
+KEEP_AWAY = frozenset({"stop", "theirKickoff", "theirFreeKick"})
+
+
+@dataclass(frozen=True)
+class Mover:
+    """One robot's motion under the rules: where to go and which way to face, as a command."""
+
+    context: Context
+    me: Seen
+
+    @property
+    def state(self) -> str | None:
+        return self.context.view.game_state
+
+    def toward(self, target: Vec2d, heading: float, speed: float = CRUISE, *,
+               kick: float = 0.0, chip: bool = False, dribble: bool = False,
+               avoid_ball: bool = False) -> OmniCommand:
+        """Drive to ``target`` (slowing to arrive there at rest) while turning to
+        ``heading``, round other robots (and round the ball with ``avoid_ball``)."""
+        if self.state == "halt":
+            return OMNI_STOP
+        view, me = self.context.view, self.me
+        ball = self.context.ball()
+        keep_away = self.state in KEEP_AWAY and ball is not None
+        if keep_away and ball is not None:
+            target = _outside(target, ball.point, KEEP_OFF)
+            speed = min(speed, STOP_SPEED)
+            kick = 0.0
+        if self.context.me != 0:
+            target = _out_of_defence_areas(target, view.geometry.field.half_length,
+                                           view.geometry.field.penalty_depth,
+                                           view.geometry.field.penalty_width / 2)
+        offset = target - me.point
+        distance = offset.length
+        u = unit(offset)
+        v = u * min(speed, math.sqrt(2 * BRAKE * distance), 4.0 * distance)
+        for key in view.robot_keys():
+            if key == (view.team, self.context.me):
+                continue
+            other = view.seen_robot(key)
+            if other is None:
+                continue
+            rel = other.point - me.point
+            along, lateral = rel.dot(u), u.cross(rel)
+            if 0.0 < along < min(distance, AVOID * 2) and abs(lateral) < AVOID:
+                # on the way: step aside, away from the side it stands on (sideways, so
+                # that two robots in each other's way pass instead of pushing head on)
+                side = -1.0 if lateral > 0 else 1.0
+                v += Vec2d(-u.y, u.x) * (side * 1.2 * (AVOID - abs(lateral)) / AVOID)
+            gap = rel.length
+            if gap < 0.2:
+                v -= unit(rel) * (0.6 * (0.2 - gap) / 0.2)
+        if ball is not None and (avoid_ball or keep_away):
+            away = me.point - ball.point
+            reach = KEEP_OFF if keep_away else 0.2
+            if away.length < reach:
+                v += unit(away) * (2.0 * (reach - away.length) / reach + 0.3)
+        if v.length > speed:
+            v = v * (speed / v.length)
+        local = v.rotated(-me.theta)
+        omega = max(-TURN_MAX, min(TURN_MAX, TURN_GAIN * wrap_angle(heading - me.theta)))
+        return OmniCommand(round(local.x, 2), round(local.y, 2), round(omega, 2),
+                           kick_speed=kick, chip=chip, dribble=dribble)
+
+    def kick(self, ball: Vec2d, aim: Vec2d, speed: float, chip: bool = False,
+             ) -> tuple[OmniCommand, bool]:
+        """Get behind the ball on the line from ``aim`` and drive into it with the kicker
+        armed; the flag says whether it is armed this step."""
+        me = self.me
+        u = unit(aim - ball)
+        rel = me.point - ball
+        along, lateral = rel.dot(u), u.cross(rel)
+        facing = abs(wrap_angle(u.angle - me.theta))
+        bearing = abs(wrap_angle((ball - me.point).angle - me.theta))
+        ours = self.state not in KEEP_AWAY and self.state != "halt"
+        if ours and along < -0.05 and abs(lateral) < KICK_LINE and facing < KICK_HEADING:
+            return self.toward(ball + u * 0.2, u.angle, 1.0, kick=speed, chip=chip), True
+        if ours and rel.length < 0.4 and facing < 0.7 and \
+                bearing < 0.5 and self._contested(ball):
+            # another robot at the ball: no time to line up, go at it with the kicker armed
+            return self.toward(ball + unit(ball - me.point) * 0.2, u.angle, 1.5, kick=speed,
+                               chip=chip), True
+        if along > -0.12 and abs(lateral) < 0.22:  # beside or in front: round the ball
+            side = 1.0 if lateral >= 0 else -1.0
+            waypoint = ball - u * 0.25 + Vec2d(-u.y, u.x) * (0.25 * side)
+            return self.toward(waypoint, u.angle, avoid_ball=True), False
+        spot = ball - u * (FRONT + 0.06)
+        return self.toward(spot, u.angle, CRUISE if (spot - me.point).length > 0.4 else 1.0,
+                           avoid_ball=abs(lateral) > KICK_LINE), False
+
+
+    def _contested(self, ball: Vec2d) -> bool:
+        """Whether another robot is at the ball (within 0.25 m)."""
+        view = self.context.view
+        for key in view.robot_keys():
+            if key == (view.team, self.context.me):
+                continue
+            other = view.seen_robot(key)
+            if other is not None and (other.point - ball).length < 0.25:
+                return True
+        return False
+
+
+def _outside(point: Vec2d, centre: Vec2d, radius: float) -> Vec2d:
+    """The point, moved out of the circle round ``centre`` if it lies inside."""
+    offset = point - centre
+    if offset.length >= radius:
+        return point
+    return centre + unit(offset) * radius
+
+
+def _out_of_defence_areas(point: Vec2d, half_length: float, depth: float,
+                          half_width: float) -> Vec2d:
+    """The point, moved out of both defence areas (and their margin) if it lies inside."""
+    margin = 0.12
+    inner = half_length - depth - margin
+    if abs(point.x) > inner and abs(point.y) < half_width + margin:
+        return Vec2d(math.copysign(inner, point.x), point.y)
+    return point
+
+
+class OmniPlan(Plan):
+    """A plan of the SSL library: ``act`` with a ``Mover`` (the base's backing-off reflex
+    is for basic actions only: an omni robot goes round what blocks it)."""
+
+    def mover(self, me: Seen) -> Mover:
+        return Mover(self.context, me)
+
+
+class GotoObject(OmniPlan):
+    """goto(ball) or goto(Robot): go to an object; succeeded next to it."""
+
+    def act(self, me: Seen) -> tuple[OmniCommand, Status]:
+        target = _name(self.term, 0)
+        if target == "ball":
+            seen = self.context.ball()
+            reach = FRONT + 0.05
+        else:
+            key = self.context.key(target)
+            seen = None if key is None else self.context.view.seen_robot(key)
+            reach = 0.35
+        if seen is None:
+            return OMNI_STOP, Status.FAILED
+        if (seen.point - me.point).length < reach:
+            return OMNI_STOP, Status.SUCCEEDED
+        heading = (seen.point - me.point).angle
+        return self.mover(me).toward(seen.point, heading), Status.RUNNING
+
+
+class GotoZone(OmniPlan):
+    """goto(Zone, Lane): go to a zone band and lane; succeeded at its centre."""
+
+    def act(self, me: Seen) -> tuple[OmniCommand, Status]:
+        zone, lane = _name(self.term, 0), _name(self.term, 1)
+        if zone not in ZONES or lane not in LANES:
+            return OMNI_STOP, Status.FAILED
+        target = self.context.view.geometry.cell_centre(zone, lane)
+        if (target - me.point).length < 0.15:
+            return OMNI_STOP, Status.SUCCEEDED
+        ball = self.context.ball()
+        heading = me.theta if ball is None else (ball.point - me.point).angle
+        return self.mover(me).toward(target, heading), Status.RUNNING
+
+
+class KickPlan(OmniPlan):
+    """A plan that kicks the ball toward an aim; it fails when the ball is lost."""
+
+    chip = False
+
+    def aim(self, me: Seen, ball: Seen) -> Vec2d | None:
+        raise NotImplementedError
+
+    def speed(self, ball: Seen, aim: Vec2d) -> float:
+        return 5.0
+
+    def act(self, me: Seen) -> tuple[OmniCommand, Status]:
+        ball = self.context.ball()
+        if ball is None:
+            return OMNI_STOP, Status.FAILED
+        aim = self.aim(me, ball)
+        if aim is None:
+            return OMNI_STOP, Status.FAILED
+        if self.kicked(me, ball, aim):
+            return OMNI_STOP, Status.SUCCEEDED
+        command, _ = self.mover(me).kick(ball.point, aim, self.speed(ball, aim), self.chip)
+        return command, Status.RUNNING
+
+    def kicked(self, me: Seen, ball: Seen, aim: Vec2d) -> bool:
+        """Succeeded once the ball runs fast toward the aim, away from us."""
+        toward = ball.velocity.dot(unit(aim - ball.point))
+        return toward > 1.0 and (ball.point - me.point).length > 0.25
+
+
+class Shoot(KickPlan):
+    """shoot: kick at the half of their goal their keeper is not in, as hard as allowed."""
+
+    timeout = 8.0
+
+    def aim(self, me: Seen, ball: Seen) -> Vec2d | None:
+        view = self.context.view
+        goal = view.geometry.their_goal()
+        half = view.geometry.field.goal_width / 2 - 0.12
+        seen = (view.seen_robot(key) for key in view.robot_keys() if key[0] != view.team)
+        keeper = min((r.point for r in seen if r is not None and (r.point - goal).length < 1.2),
+                     key=lambda p: (p - goal).length, default=None)
+        side = 1.0 if keeper is None or keeper.y <= 0 else -1.0
+        return Vec2d(goal.x, side * half)
+
+    def speed(self, ball: Seen, aim: Vec2d) -> float:
+        return 6.0
+
+
+class Kick(KickPlan):
+    """kick: kick the ball the way the robot faces when the plan starts."""
+
+    timeout = 4.0
+
+    def __init__(self, term: clingo.Symbol, context: Context) -> None:
+        super().__init__(term, context)
+        self.heading: float | None = None
+
+    def aim(self, me: Seen, ball: Seen) -> Vec2d | None:
+        if self.heading is None:
+            self.heading = me.theta
+        return ball.point + Vec2d(math.cos(self.heading), math.sin(self.heading))
+
+    def speed(self, ball: Seen, aim: Vec2d) -> float:
+        return 4.0
+
+
+class Pass(KickPlan):
+    """pass(Robot): kick the ball to a teammate, hard enough to arrive at about
+    ``ARRIVE`` m/s (the ball's sliding deceleration, the conservative one)."""
+
+    timeout = 6.0
+    ARRIVE, SLIDING = 1.5, 3.0
+
+    def aim(self, me: Seen, ball: Seen) -> Vec2d | None:
+        key = self.context.key(_name(self.term, 0))
+        if key is None or key[0] != self.context.view.team:
+            return None
+        mate = self.context.view.seen_robot(key)
+        return None if mate is None else mate.point
+
+    def speed(self, ball: Seen, aim: Vec2d) -> float:
+        distance = (aim - ball.point).length
+        return min(6.5, math.sqrt(self.ARRIVE ** 2 + 2 * self.SLIDING * distance))
+
+
+class Clear(KickPlan):
+    """clear: chip the ball out of our half, toward the near side of theirs."""
+
+    timeout = 6.0
+    chip = True
+
+    def aim(self, me: Seen, ball: Seen) -> Vec2d | None:
+        field = self.context.view.geometry.field
+        side = 1.0 if ball.point.y >= 0 else -1.0
+        return Vec2d(field.half_length * 0.5, side * 0.6 * field.half_width)
+
+    def kicked(self, me: Seen, ball: Seen, aim: Vec2d) -> bool:
+        if ball.point.x > self.context.view.geometry.band_edges[1]:
+            return True
+        return super().kicked(me, ball, aim)
+
+
+class DribbleTo(OmniPlan):
+    """dribbleTo(Zone, Lane): take the ball on the dribbler and carry it, slowly, to a zone
+    band and lane."""
+
+    timeout = 12.0
+    CARRY = 0.8  # m/s with the ball on the dribbler
+
+    def act(self, me: Seen) -> tuple[OmniCommand, Status]:
+        zone, lane = _name(self.term, 0), _name(self.term, 1)
+        ball = self.context.ball()
+        if ball is None or zone not in ZONES or lane not in LANES:
+            return OMNI_STOP, Status.FAILED
+        geo = self.context.view.geometry
+        target = geo.cell_centre(zone, lane)
+        if geo.in_cell(ball.point, zone, lane):
+            return OMNI_STOP, Status.SUCCEEDED
+        offset = ball.point - me.point
+        if offset.length > 0.6:
+            return OMNI_STOP, Status.FAILED  # the ball got away
+        mover = self.mover(me)
+        at_front = offset.length < FRONT + 0.03 and \
+            abs(wrap_angle(offset.angle - me.theta)) < 0.4
+        if not at_front:  # take it on the dribbler, facing where it goes
+            command, _ = mover.kick(ball.point, target, 0.0)
+            return OmniCommand(command.vx, command.vy, command.omega, dribble=True), \
+                Status.RUNNING
+        heading = (target - me.point).angle
+        command = mover.toward(target, heading, self.CARRY, dribble=True)
+        return command, Status.RUNNING
+
+
+class Guard(OmniPlan):
+    """guard: the goalkeeper keeps on its goal line, facing the ball, where a shot would
+    cross it (or between the ball and the goal's middle), and chips a slow ball in its
+    defence area out to the side."""
+
+    timeout = float("inf")
+    LINE = 0.12  # m in front of the goal line
+
+    def act(self, me: Seen) -> tuple[OmniCommand, Status]:
+        geo = self.context.view.geometry
+        field = geo.field
+        ball = self.context.ball()
+        x = geo.own_goal().x + self.LINE
+        half = field.goal_width / 2 - 0.06
+        mover = self.mover(me)
+        if ball is None:
+            return mover.toward(Vec2d(x, 0.0), 0.0, 3.0), Status.RUNNING
+        in_area = ball.point.x < -field.half_length + field.penalty_depth and \
+            abs(ball.point.y) < field.penalty_width / 2
+        if in_area and ball.velocity.length < 0.5 and self.context.view.game_state in (
+                None, "running", "ourFreeKick"):
+            side = 1.0 if ball.point.y >= 0 else -1.0
+            command, _ = mover.kick(ball.point, Vec2d(0.0, side * field.half_width * 0.7),
+                                    4.5, chip=True)
+            return command, Status.RUNNING
+        if ball.velocity.x < -0.3 and ball.point.x > x:  # a shot: where it will cross
+            y = ball.point.y + ball.velocity.y * (x - ball.point.x) / ball.velocity.x
+        else:
+            y = ball.point.y * 0.5
+        target = Vec2d(x, max(-half, min(half, y)))
+        heading = (ball.point - me.point).angle
+        return mover.toward(target, heading, 3.0), Status.RUNNING
+
+
+class Mark(OmniPlan):
+    """mark(Robot): stand between an opponent and our goal, 0.4 m from the opponent."""
+
+    timeout = float("inf")
+
+    def act(self, me: Seen) -> tuple[OmniCommand, Status]:
+        key = self.context.key(_name(self.term, 0))
+        if key is None or key[0] == self.context.view.team:
+            return OMNI_STOP, Status.FAILED
+        seen = self.context.view.seen_robot(key)
+        if seen is None:
+            return OMNI_STOP, Status.FAILED
+        goal = self.context.view.geometry.own_goal()
+        spot = seen.point + unit(goal - seen.point) * 0.4
+        return self.mover(me).toward(spot, (seen.point - me.point).angle), Status.RUNNING
+
+
+#: the SSL plan library, by name and arity (asp/executive/plans.lp declares the same)
+OMNI_PLAN_TYPES: dict[tuple[str, int], PlanFactory] = {
+    ("goto", 1): GotoObject,
+    ("goto", 2): GotoZone,
+    ("pass", 1): Pass,
+    ("kick", 0): Kick,
+    ("dribbleTo", 2): DribbleTo,
+    ("clear", 0): Clear,
+    ("shoot", 0): Shoot,
+    ("guard", 0): Guard,
+    ("mark", 1): Mark,
+}
