@@ -41,22 +41,24 @@ check: setup
 	  echo "bdi check $$agent"; $(BIN)/bdi check $$agent || exit $$?; \
 	done
 
-## match: one full match, paper vs baseline, seed 0 (SEED=N for another), into runs/
+## match: one full match, paper vs baseline, seed 0 (SEED=N, LEAGUE=ssl-b), into runs/
 # headless, two halves of five simulated minutes; trace, recording and summary in the folder
 SEED ?= 0
-RUN := runs/$(shell date +%Y%m%d-%H%M%S)-paper-vs-baseline-seed$(SEED)
+LEAGUE ?= paper
+RUN := runs/$(shell date +%Y%m%d-%H%M%S)-paper-vs-baseline-$(LEAGUE)-seed$(SEED)
 match: setup
-	$(BIN)/bdi match --blue paper --yellow baseline --seed $(SEED) --out $(RUN)
+	$(BIN)/bdi match --league $(LEAGUE) --blue paper --yellow baseline --seed $(SEED) --out $(RUN)
 
-## tournament: BLUE=A YELLOW=B [SPRT=0,20] [PAIRS=N] [HALF=T]: paired matches, Elo, SPRT
+## tournament: BLUE=A YELLOW=B [SPRT=0,20] [PAIRS=N] [HALF=T] [LEAGUE=L]: pairs, Elo, SPRT
 # on a local Ray instance, one worker per core; results and plot in runs/tournament-A-vs-B/
 BLUE ?= paper
 YELLOW ?= baseline
 SPRT ?= 0,20
 HALF ?= 300
 tournament: setup
-	$(BIN)/bdi tournament --blue $(BLUE) --yellow $(YELLOW) --sprt $(SPRT) --half-seconds $(HALF) \
-	  $(if $(PAIRS),--pairs $(PAIRS)) --out runs/tournament-$(notdir $(BLUE))-vs-$(notdir $(YELLOW))
+	$(BIN)/bdi tournament --league $(LEAGUE) --blue $(BLUE) --yellow $(YELLOW) --sprt $(SPRT) \
+	  --half-seconds $(HALF) $(if $(PAIRS),--pairs $(PAIRS)) \
+	  --out runs/tournament-$(LEAGUE)-$(notdir $(BLUE))-vs-$(notdir $(YELLOW))
 
 ## compare: the engine against the Prolog reference, shipped and 500 generated agents
 # every shipped agent over 1000 sampled cycles, 500 generated agents over 10 cycles each;

@@ -160,10 +160,18 @@ def test_an_unknown_option_gets_the_subcommand_usage(bdi) -> None:
     assert "unrecognized arguments: --no-such-option" in run.err
 
 
+@pytest.mark.parametrize("league, players", [("paper", "5"), ("paper", "2"), ("ssl-b", "7")])
+def test_players_outside_the_leagues_range_are_refused(bdi, league: str, players: str) -> None:
+    run = bdi("match", "--league", league, "--players", players)
+    assert run.code == 2, run.err
+    assert f"--players {players}: the {league} league plays" in run.err
+
+
 def test_help_shows_defaults_ranges_and_the_faults(bdi) -> None:
     run = bdi("match", "--help")
     text = " ".join(run.out.split())
-    for shown in ("(default: 0)", "(default: 2; 1 to 10)", "(default: 300)", "(default: 4)",
+    for shown in ("(default: 0)", "(default: 2; 1 to 10)", "(default: 300)",
+                  "(paper: 3 or 4, default 4; ssl-b: 3 to 6, default 6)",
                   "drop=P a vision frame is lost with probability P (0 to 0.5)",
                   "stall=TEAM/N:P", "(default in a simulated match: 1,000; 0: unbounded)"):
         assert shown in text, shown

@@ -113,5 +113,5 @@ def test_fouls_in_stop_are_counted_once_per_robot() -> None:
         sim.send(BLUE, 2, OmniCommand(vx=2.5))
         sim.step_frame()
     assert referee.fouls[BLUE] == {"stop_speed": 1, "stop_distance": 0, "defence_area": 0}
-    # once as the stop ended, once more in blue's kick-off that followed
-    assert referee.fouls[YELLOW] == {"stop_speed": 0, "stop_distance": 2, "defence_area": 0}
+    # once, as the stop ended, and not again in blue's kick-off that followed
+    assert referee.fouls[YELLOW] == {"stop_speed": 0, "stop_distance": 1, "defence_area": 0}

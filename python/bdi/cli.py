@@ -229,11 +229,40 @@ def cmd_check(args: argparse.Namespace) -> int:
     return EXIT_FINDINGS if errors else EXIT_OK
 
 
+#: robots a side each league allows (the goalkeeper included), and its default
+LEAGUE_PLAYERS = {"paper": (3, 4, 4), "ssl-b": (3, 6, 6)}
+
+
+def _players(args: argparse.Namespace) -> int:
+    """--players, checked against the league's range; its default is the league's."""
+    low, high, default = LEAGUE_PLAYERS[args.league]
+    if args.players is None:
+        args.players = default
+    elif not low <= args.players <= high:
+        raise BdiError.single("usage", f"--players {args.players}: the {args.league} league "
+                                       f"plays {low} to {high} robots a side")
+    return int(args.players)
+
+
+def _add_league(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--league", choices=sorted(LEAGUE_PLAYERS), default="paper",
+                   help="paper: the paper's league (a walled table, kit robots); ssl-b: the "
+                        "Small Size League's Division B (default: paper)")
+
+
+def _add_players(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--players", type=int, metavar="N",
+                   help="robots a side, the goalkeeper included (paper: 3 or 4, default 4; "
+                        "ssl-b: 3 to 6, default 6)")
+
+
 def cmd_match(args: argparse.Namespace) -> int:
     if args.budget_ms is not None and args.budget_conflicts is not None:
         raise BdiError.single("usage", "give one budget: --budget-ms (wall clock) or "
                                        "--budget-conflicts (deterministic)")
-    options = MatchOptions(blue=args.blue, yellow=args.yellow, seed=args.seed,
+    _players(args)
+    options = MatchOptions(blue=args.blue, yellow=args.yellow, league=args.league,
+                           seed=args.seed,
                            halves=args.halves, half_seconds=args.half_seconds,
                            players=args.players, realtime=args.realtime,
                            reuse_unchanged=not args.no_reuse,
@@ -287,6 +316,7 @@ def cmd_tournament(args: argparse.Namespace) -> int:
     from .tournament.report import summary_json, summary_text, write_plot
     from .tournament.runner import TournamentError
 
+    _players(args)
     faults = Faults.parse(args.faults or "", args.players).describe()
     spec = TournamentSpec(
         TeamBundle.of(args.blue, args.players), TeamBundle.of(args.yellow, args.players),
@@ -376,13 +406,13 @@ def build_parser() -> argparse.ArgumentParser:
                    help="a team folder, or the name of one under asp/teams (default: paper)")
     p.add_argument("--yellow", default="baseline", metavar="TEAM",
                    help="the other team (default: baseline)")
+    _add_league(p)
     p.add_argument("--seed", type=SEED, default=0, help="the match's seed (default: 0)")
     p.add_argument("--halves", type=integer(1, 10), default=2,
                    help="halves to play (default: 2; 1 to 10)")
     p.add_argument("--half-seconds", type=number(0.0, 86_400.0, low_open=True), default=300.0,
                    metavar="T", help="simulated seconds per half (default: 300)")
-    p.add_argument("--players", type=int, default=4, choices=[3, 4],
-                   help="robots a side, the goalkeeper included (default: 4)")
+    _add_players(p)
     p.add_argument("--realtime", action="store_true",
                    help="pace the match to the wall clock (its budget is then the wall clock)")
     p.add_argument("--trace", metavar="FILE.jsonl",
@@ -418,8 +448,7 @@ def build_parser() -> argparse.ArgumentParser:
                         "folder or a name under asp/teams; default: paper)")
     p.add_argument("--yellow", default="baseline", metavar="B",
                    help="its opponent (default: baseline)")
-    p.add_argument("--league", choices=["paper"], default="paper",
-                   help="the league the matches are played in (default: paper)")
+    _add_league(p)
     p.add_argument("--pairs", type=integer(1, 100_000), metavar="N",
                    help="pairs to play, at most (default: 20; with --sprt 1,000, the test "
                         "stopping it as soon as it decides)")
@@ -433,8 +462,7 @@ def build_parser() -> argparse.ArgumentParser:
                    metavar="T", help="simulated seconds per half (default: 300)")
     p.add_argument("--first-seed", type=SEED, default=0, metavar="S",
                    help="the seed of the first pair; pair i plays seed S + i (default: 0)")
-    p.add_argument("--players", type=int, default=4, choices=[3, 4],
-                   help="robots a side, the goalkeeper included (default: 4)")
+    _add_players(p)
     p.add_argument("--workers", type=integer(0, 4096), metavar="N",
                    help="CPUs of the local Ray instance (default: all cores); 0 plays the "
                         "matches one after the other in this process, without Ray")

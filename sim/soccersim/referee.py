@@ -180,8 +180,9 @@ class SslReferee(Referee):
     * A stuck ball (``stuck_seconds``) gives a stop, then play goes on where the ball lies.
     * Fouls, per team: a robot faster than ``stop_speed`` once half the stop has passed; a
       robot nearer the ball than ``stop_distance`` when the stop ends or during the opponents'
-      kick-off or free kick (each robot once per stop or restart; the team that takes the
-      restart after the stop is exempt: the kick-off formation puts its kicker at the ball); a
+      kick-off or free kick (each robot once from a stop to the end of the restart after it;
+      the team that takes that restart is exempt: the kick-off formation puts its kicker at
+      the ball); a
       field player touching the ball in its own defence area, or any robot in the opponents'
       (each touch).
     """
@@ -241,7 +242,6 @@ class SslReferee(Referee):
         if state.kind == "stop" and now - state.since >= self.config.stop_seconds:
             self.state = GameState(self._pending.kind, self._pending.team,
                                    self._pending.restart, now)
-            self._fouled.clear()
             self._anchor, self._anchor_time = (ball.x, ball.y), now
             events.append(Event(now, "state", self.state.team, str(self.state)))
         elif state.kind in ("kickoff", "free_kick"):

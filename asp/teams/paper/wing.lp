@@ -13,6 +13,7 @@ desire(support, 4).
 intention(attack, shoot) :- hasBall(me), pos(Z, _, me), attacking(Z), not pathBlocked(goal).
 intention(attack, pass(t1)) :- hasBall(me), not pathBlocked(t1), not lost(t1).
 intention(attack, dribbleTo(opArea, myLane)) :- hasBall(me).
+intention(defend, goto(Zone, Lane)) :- defensiveZone(Zone, Lane).
 intention(support, goto(opArea, myLane)).
 #include "chase.lp".
 #include "clearing.lp".

@@ -29,8 +29,9 @@ CRUISE = 2.0  # m/s
 BRAKE = 2.5  # m/s^2: the speed profile slows down to arrive at rest
 TURN_GAIN, TURN_MAX = 6.0, 6.0  # rad/s per rad of heading error; the most it turns at
 STOP_SPEED = 1.2  # m/s: under the rules' 1.5 in stop
-KEEP_OFF = 0.62  # m from the ball in stop: over the rules' 0.5, with the robot's radius
+KEEP_OFF = 0.7  # m from the ball in stop: the rules' 0.5, with room for the camera's delay
 AVOID = 0.42  # m: robots nearer than this push the path aside
+RUN_OFF = 0.2  # m beyond the lines a robot may go (the boundary wall is 0.3 m out)
 KICK_LINE = 0.03  # m off the line to the aim that still counts as behind the ball
 KICK_HEADING = 0.08  # rad off the aim that still counts as facing it
 #: game states (team-relative, the percept's gameState/1) in which the ball is not ours
@@ -58,8 +59,11 @@ class Mover:
         view, me = self.context.view, self.me
         ball = self.context.ball()
         keep_away = self.state in KEEP_AWAY and ball is not None
+        field = view.geometry.field
         if keep_away and ball is not None:
-            target = _outside(target, ball.point, KEEP_OFF)
+            target = _outside(target, ball.point, KEEP_OFF, field.half_length,
+                              field.half_width)
+            target = _round(me.point, target, ball.point, KEEP_OFF)
             speed = min(speed, STOP_SPEED)
             kick = 0.0
         if self.context.me != 0:
@@ -90,7 +94,9 @@ class Mover:
             away = me.point - ball.point
             reach = KEEP_OFF if keep_away else 0.2
             if away.length < reach:
-                v += unit(away) * (2.0 * (reach - away.length) / reach + 0.3)
+                escape = _outside(me.point, ball.point, reach, field.half_length,
+                                  field.half_width) - ball.point
+                v += unit(escape) * (2.0 * (reach - away.length) / reach + 0.3)
         if v.length > speed:
             v = v * (speed / v.length)
         local = v.rotated(-me.theta)
@@ -137,12 +143,36 @@ class Mover:
         return False
 
 
-def _outside(point: Vec2d, centre: Vec2d, radius: float) -> Vec2d:
-    """The point, moved out of the circle round ``centre`` if it lies inside."""
+def _outside(point: Vec2d, centre: Vec2d, radius: float, half_length: float,
+             half_width: float) -> Vec2d:
+    """The point, moved out of the circle round ``centre`` if it lies inside: straight out,
+    or, where that would leave the field and its run-off (a ball in a corner or at a line),
+    out at the nearest angle that stays on it."""
     offset = point - centre
     if offset.length >= radius:
         return point
-    return centre + unit(offset) * radius
+    direction = unit(offset)
+    for turn in (0.0, 0.5, -0.5, 1.0, -1.0, 1.5, -1.5, 2.0, -2.0, 2.5, -2.5, math.pi):
+        out = centre + direction.rotated(turn) * radius
+        if abs(out.x) < half_length + RUN_OFF and abs(out.y) < half_width + RUN_OFF:
+            return out
+    return centre + unit(-centre) * radius
+
+
+def _round(me: Vec2d, target: Vec2d, centre: Vec2d, radius: float) -> Vec2d:
+    """Where to head for ``target`` without crossing the circle round ``centre``: the target,
+    or a point on the circle's edge (a little outside) turned from ``me`` toward it."""
+    way = target - me
+    length = way.length
+    if length < 1e-6:
+        return target
+    u = unit(way)
+    along = (centre - me).dot(u)
+    if not 0.0 < along < length or abs(u.cross(centre - me)) >= radius:
+        return target
+    start = unit(me - centre)
+    side = 1.0 if start.cross(unit(target - centre)) >= 0 else -1.0
+    return centre + start.rotated(side * 0.7) * (radius + 0.1)
 
 
 def _out_of_defence_areas(point: Vec2d, half_length: float, depth: float,

@@ -21,7 +21,7 @@ from soccersim import BLUE, YELLOW, Simulation, league
 from soccersim.config import WorldConfig
 from soccersim.frame import other_team
 from soccersim.packets import VisionPacket
-from soccersim.referee import Event
+from soccersim.referee import Event, SslReferee
 from soccersim.world import WorldState
 
 from .. import paths
@@ -301,11 +301,14 @@ class Match:
                 self.justified[agent.name], self.selected[agent.name], counters,
                 self.intended[agent.name]))
         counters = sim.counters()
+        referee = sim.referee
+        fouls = ({team: dict(kinds) for team, kinds in referee.fouls.items()}
+                 if isinstance(referee, SslReferee) else None)
         return MatchResult(
             sim.score, list(self.events), summaries, sim.frame, sim.time, wall,
             counters["commands"], counters["vision"],
             {BLUE: self.options.blue, YELLOW: self.options.yellow},
-            self.options.faults.describe(), self.statistics.stats)
+            self.options.faults.describe(), self.statistics.stats, self.options.league, fouls)
 
 
 def play(options: MatchOptions, trace: Path | None = None, record: Path | None = None,

@@ -44,6 +44,9 @@ class MatchResult:
     teams: dict[str, str] = field(default_factory=dict)
     faults: str = "none"
     statistics: SoccerStatistics = field(default_factory=SoccerStatistics)
+    league: str = "paper"
+    #: per team, the fouls the referee counted (the Small Size League's rules; None otherwise)
+    fouls: dict[str, dict[str, int]] | None = None
 
     @property
     def speed(self) -> float:
@@ -64,8 +67,18 @@ def summary_text(result: MatchResult) -> str:
     for e in goals:
         lines.append(f"  goal at {e.time:7.2f} s by {e.team} ({e.detail})")
     restarts = Counter(e.kind for e in result.events)
+    if result.league != "paper":
+        lines.append(f"League: {result.league}")
     lines.append(f"Restarts: {restarts.get('kickoff', 0)} kick-offs, {restarts.get('stuck', 0)}"
                  f" stuck-ball restarts")
+    if result.fouls is not None:
+        out = Counter(e.detail.split(" ")[0] for e in result.events if e.kind == "out")
+        lines.append(f"Ball out of play: {out.get('kick_in', 0)} kick-ins, "
+                     f"{out.get('goal_kick', 0)} goal kicks, {out.get('corner', 0)} corners")
+        lines.append("Fouls: " + "; ".join(
+            f"{result.teams.get(team, team)} {sum(kinds.values())} (" + ", ".join(
+                f"{kind.replace('_', ' ')} {n}" for kind, n in kinds.items()) + ")"
+            for team, kinds in result.fouls.items()))
     lines += result.statistics.text(result.teams)
     lines.append(f"Played {result.simulated_seconds:.0f} simulated seconds ({result.frames} "
                  f"frames) in {result.wall_seconds:.1f} s: {result.speed:.1f} x real time")

@@ -22,6 +22,7 @@ from typing import Any
 import soccersim
 from soccersim.frame import BLUE, YELLOW
 
+from .. import paths
 from ..compiler import engine_fingerprint
 from ..errors import BdiError
 from ..language.sources import check_sources
@@ -51,6 +52,8 @@ def code_digest() -> str:
         files += [(f"bdi/{f.relative_to(package)}", f) for f in found]
     world = Path(soccersim.__file__).resolve().parent
     files += [(f"soccersim/{f.relative_to(world)}", f) for f in sorted(world.rglob("*.py"))]
+    # a league's additions to the percept (asp/executive/ssl-b.lp), loaded beside every role
+    files += [(f"asp/executive/{f.name}", f) for f in sorted(paths.EXECUTIVE_DIR.glob("*.lp"))]
     fingerprint = engine_fingerprint()  # clingo's version and the encoding's content
     h = hashlib.sha256("".join(f"{k}={v}\0" for k, v in sorted(fingerprint.items())).encode())
     for name, path in files:
@@ -176,7 +179,8 @@ def play_match(spec: MatchSpec) -> dict[str, Any]:
         Path(crash).write_text(f"crashed on {spec.describe()}\n")
         os._exit(70)
     t = spec.tournament
-    options = MatchOptions(blue=str(spec.blue.materialise()), yellow=str(spec.yellow.materialise()),
+    options = MatchOptions(blue=str(spec.blue.materialise()),
+                           yellow=str(spec.yellow.materialise()), league=t.league,
                            seed=spec.seed, halves=t.halves, half_seconds=t.half_seconds,
                            players=t.players, faults=Faults.parse(
                                "" if t.faults == "none" else t.faults, t.players))
@@ -188,10 +192,13 @@ def play_match(spec: MatchSpec) -> dict[str, Any]:
               "last_touch": None if e.touch is None else f"{e.touch[0]}/{e.touch[1]}",
               "own_goal": e.touch is not None and e.touch[0] != e.team}
              for e in result.events if e.kind == "goal"]
-    return {"seed": spec.seed, "swapped": spec.swapped,
+    line = {"seed": spec.seed, "swapped": spec.swapped,
             "blue": {"team": spec.blue.name, "hash": spec.blue.digest},
             "yellow": {"team": spec.yellow.name, "hash": spec.yellow.digest},
             **t.conditions(),
             "score": {BLUE: result.score[BLUE], YELLOW: result.score[YELLOW]},
             "goals": goals, "statistics": result.statistics.to_json(),
             "code": code_digest(), "wall_seconds": round(result.wall_seconds, 2)}
+    if result.fouls is not None:  # the Small Size League's referee counts them, per colour
+        line["fouls"] = result.fouls
+    return line

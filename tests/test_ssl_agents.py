@@ -1,0 +1,91 @@
+"""The shipped teams in the Small Size League's Division B (--league ssl-b): they play through
+the referee's states, keep off the ball in stop, and the tracker gives them velocities the
+camera does not."""
+
+from __future__ import annotations
+
+import math
+import statistics
+
+import pytest
+
+from bdi.executive.sensorial import LEAGUE_SENSORIAL, TeamView
+from bdi.match import Match, MatchOptions
+from bdi.match.summary import summary_text
+from soccersim import BLUE, YELLOW, Simulation, league
+from soccersim.referee import SslReferee
+
+SSL = league("ssl-b")
+
+
+def ssl_match(blue: str = "paper", yellow: str = "baseline", seconds: float = 600.0,
+              seed: int = 4) -> Match:
+    return Match(MatchOptions(blue=blue, yellow=yellow, league="ssl-b", players=6, seed=seed,
+                              halves=1, half_seconds=seconds))
+
+
+def distances_to_ball(match: Match) -> dict[str, float]:
+    world = match.sim.world
+    ball = world.ball.position
+    return {f"{team}/{n}": (robot.body.position - ball).length
+            for (team, n), robot in world.robots.items()}
+
+
+@pytest.mark.parametrize("blue, yellow", [("paper", "baseline"), ("baseline", "paper")])
+def test_in_stop_every_robot_keeps_half_a_metre_from_the_ball_within_two_seconds(
+        blue: str, yellow: str) -> None:
+    m = ssl_match(blue, yellow)
+    referee = m.sim.referee
+    assert isinstance(referee, SslReferee)
+    while referee.state.kind != "running":
+        m.step()
+    # a crowd at the touch line, and the ball going out there
+    for i, (team, n) in enumerate(((BLUE, 1), (BLUE, 2), (YELLOW, 1), (YELLOW, 2), (BLUE, 3))):
+        m.place(team, n, 0.7 + 0.16 * i, 2.6 + 0.1 * (i % 2), 0.0)
+    m.place_ball(1.0, 2.9, 0.0, 1.5)
+    while referee.state.kind != "stop":
+        m.step()
+    assert min(distances_to_ball(m).values()) < 0.5  # the crowd is there at first
+    for _ in range(round(SSL.match.stop_seconds * 60) - 6):  # within 2 s of the stop
+        m.step()
+    near = {name: round(d, 2) for name, d in distances_to_ball(m).items() if d < 0.5}
+    assert near == {}, f"in stop, near the ball: {near}"
+    assert sum(referee.fouls[BLUE].values()) + sum(referee.fouls[YELLOW].values()) == 0
+    m.close()
+
+
+def test_a_short_match_kicks_restarts_and_reports_fouls() -> None:
+    m = ssl_match(seconds=8.0, seed=1)
+    while not m.sim.finished:
+        m.step()
+    result = m.result(1.0)
+    m.close()
+    kinds = {e.kind for e in result.events}
+    assert {"kickoff", "state", "full_time"} <= kinds
+    assert m.sim.world.kicks > 0  # the kicker was used
+    text = summary_text(result)
+    assert "League: ssl-b" in text and "Fouls: paper" in text and "Ball out of play" in text
+    assert result.fouls is not None and set(result.fouls) == {BLUE, YELLOW}
+
+
+@pytest.mark.parametrize("speed", [1.0, 2.0, 3.0])
+def test_the_tracker_gives_a_rolling_balls_velocity_within_a_tenth(speed: float) -> None:
+    """SSL-Vision's noise (2 mm, 60 fps, 2 % missed, 2 frames of delay): after half a second
+    of rolling the estimate is within 0.1 m/s of the true velocity, at the median over the
+    next second within 0.05."""
+    sim = Simulation(SSL, seed=7)
+    for i, key in enumerate(sorted(sim.world.robots)):  # out of the ball's way
+        sim.world.place_robot(*key, -4.0 + 0.4 * i, 2.8, 0.0)
+    sim.world.place_ball(-3.0, -1.0, speed, 0.3 * speed)
+    view = TeamView(BLUE, SSL.field, 6, LEAGUE_SENSORIAL["ssl-b"])
+    errors = []
+    for frame in range(90):
+        f = sim.step_frame()
+        view.update(f.packet, f.time)
+        seen = view.seen_ball()
+        if frame >= 30 and seen is not None and f.packet is not None:
+            # against the ball now: it rolls at 0.26 m/s^2, so the camera's 2 frames of delay
+            # cost under 0.01 m/s
+            true = sim.world.ball.velocity
+            errors.append(math.hypot(seen.velocity.x - true.x, seen.velocity.y - true.y))
+    assert max(errors) < 0.1 and statistics.median(errors) < 0.05
