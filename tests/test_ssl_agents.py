@@ -45,12 +45,15 @@ def test_in_stop_every_robot_keeps_half_a_metre_from_the_ball_within_two_seconds
     m.place_ball(1.0, 2.9, 0.0, 1.5)
     while referee.state.kind != "stop":
         m.step()
+    before = {team: sum(kinds.values()) for team, kinds in referee.fouls.items()}
     assert min(distances_to_ball(m).values()) < 0.5  # the crowd is there at first
     for _ in range(round(SSL.match.stop_seconds * 60) - 6):  # within 2 s of the stop
         m.step()
     near = {name: round(d, 2) for name, d in distances_to_ball(m).items() if d < 0.5}
     assert near == {}, f"in stop, near the ball: {near}"
-    assert sum(referee.fouls[BLUE].values()) + sum(referee.fouls[YELLOW].values()) == 0
+    for _ in range(12):  # past the stop's end, where the referee measures it
+        m.step()
+    assert {team: sum(kinds.values()) for team, kinds in referee.fouls.items()} == before
     m.close()
 
 

@@ -32,8 +32,8 @@ STOP_SPEED = 1.2  # m/s: under the rules' 1.5 in stop
 KEEP_OFF = 0.7  # m from the ball in stop: the rules' 0.5, with room for the camera's delay
 AVOID = 0.42  # m: robots nearer than this push the path aside
 RUN_OFF = 0.2  # m beyond the lines a robot may go (the boundary wall is 0.3 m out)
-KICK_LINE = 0.03  # m off the line to the aim that still counts as behind the ball
-KICK_HEADING = 0.08  # rad off the aim that still counts as facing it
+KICK_LINE = 0.04  # m off the line to the aim that still counts as behind the ball
+KICK_HEADING = 0.15  # rad off the aim that still counts as facing it
 #: game states (team-relative, the percept's gameState/1) in which the ball is not ours
 KEEP_AWAY = frozenset({"stop", "theirKickoff", "theirFreeKick"})
 
@@ -61,9 +61,13 @@ class Mover:
         keep_away = self.state in KEEP_AWAY and ball is not None
         field = view.geometry.field
         if keep_away and ball is not None:
-            target = _outside(target, ball.point, KEEP_OFF, field.half_length,
-                              field.half_width)
-            target = _round(me.point, target, ball.point, KEEP_OFF)
+            if (me.point - ball.point).length < KEEP_OFF:  # first out, whatever the plan
+                target = _outside(me.point, ball.point, KEEP_OFF + 0.05, field.half_length,
+                                  field.half_width)
+            else:
+                target = _outside(target, ball.point, KEEP_OFF + 0.1, field.half_length,
+                                  field.half_width)
+                target = _round(me.point, target, ball.point, KEEP_OFF)
             speed = min(speed, STOP_SPEED)
             kick = 0.0
         if self.context.me != 0:
@@ -97,10 +101,28 @@ class Mover:
                 escape = _outside(me.point, ball.point, reach, field.half_length,
                                   field.half_width) - ball.point
                 v += unit(escape) * (2.0 * (reach - away.length) / reach + 0.3)
+        if keep_away and ball is not None:
+            # near the circle, nothing (a robot in the way, the path) takes it further in
+            out = unit(me.point - ball.point)
+            inward = -v.dot(out)
+            if inward > 0 and (me.point - ball.point).length < KEEP_OFF + 0.15:
+                v += out * inward
         if v.length > speed:
             v = v * (speed / v.length)
         local = v.rotated(-me.theta)
         omega = max(-TURN_MAX, min(TURN_MAX, TURN_GAIN * wrap_angle(heading - me.theta)))
+        return OmniCommand(round(local.x, 2), round(local.y, 2), round(omega, 2),
+                           kick_speed=kick, chip=chip, dribble=dribble)
+
+    def drive(self, v: Vec2d, heading: float, *, kick: float = 0.0, chip: bool = False,
+              dribble: bool = False) -> OmniCommand:
+        """Drive at ``v`` (the team's frame) while turning to ``heading``: a plan that steers
+        itself; in halt nothing moves, out of play it is ``toward``'s business (the caller
+        only drives when the ball is its to play)."""
+        if self.state == "halt":
+            return OMNI_STOP
+        local = v.rotated(-self.me.theta)
+        omega = max(-TURN_MAX, min(TURN_MAX, TURN_GAIN * wrap_angle(heading - self.me.theta)))
         return OmniCommand(round(local.x, 2), round(local.y, 2), round(omega, 2),
                            kick_speed=kick, chip=chip, dribble=dribble)
 
@@ -115,14 +137,22 @@ class Mover:
         facing = abs(wrap_angle(u.angle - me.theta))
         bearing = abs(wrap_angle((ball - me.point).angle - me.theta))
         ours = self.state not in KEEP_AWAY and self.state != "halt"
-        if ours and along < -0.05 and abs(lateral) < KICK_LINE and facing < KICK_HEADING:
-            return self.toward(ball + u * 0.2, u.angle, 1.0, kick=speed, chip=chip), True
+        behind = along < -(FRONT - 0.02)  # its centre behind the ball's: it can reach it
+        if ours and behind and abs(lateral) < KICK_LINE and facing < KICK_HEADING:
+            # on the line: drive along it into the ball, steering back onto it
+            normal = Vec2d(-u.y, u.x)
+            v = u * 1.0 - normal * max(-0.3, min(0.3, 6.0 * lateral))
+            return self.drive(v, u.angle, kick=speed, chip=chip), True
+        if ours and rel.length < FRONT + 0.1 and bearing < 0.35 and facing < 0.3:
+            # the ball at the front, the aim nearly ahead: kick it as it is
+            return self.toward(ball + unit(ball - me.point) * 0.2, u.angle, 1.0, kick=speed,
+                               chip=chip), True
         if ours and rel.length < 0.4 and facing < 0.7 and \
                 bearing < 0.5 and self._contested(ball):
             # another robot at the ball: no time to line up, go at it with the kicker armed
             return self.toward(ball + unit(ball - me.point) * 0.2, u.angle, 1.5, kick=speed,
                                chip=chip), True
-        if along > -0.12 and abs(lateral) < 0.22:  # beside or in front: round the ball
+        if not behind and abs(lateral) < 0.22:  # beside or in front: round the ball
             side = 1.0 if lateral >= 0 else -1.0
             waypoint = ball - u * 0.25 + Vec2d(-u.y, u.x) * (0.25 * side)
             return self.toward(waypoint, u.angle, avoid_ball=True), False
