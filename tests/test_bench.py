@@ -25,7 +25,7 @@ def test_a_tiny_benchmark_run(tmp_path: Path) -> None:
     (point,) = results["scaling"]
     assert point["size"] == 10 and point["ground_s"] > 0 and isinstance(point["prolog"], dict)
     assert results["stability"]["late"]["cycle"] == 2000
-    assert results["speed"]["match_every_frame"] > 0
+    assert results["speed"]["match_every_frame"] > 0 and results["speed"]["ssl_b_match"] > 0
     tournament = results["tournament"]
     assert tournament["matches"] == 2 and tournament["same_scores"]
     assert all(tournament["runs"][w]["matches_per_minute"] > 0 for w in ("0", "1", "2"))

@@ -294,6 +294,10 @@ def bench_speed(config: BenchConfig) -> dict[str, Any]:
         if reuse:
             solved = sum(a.solved for a in result.agents)
             speed["reuse_share"] = round(1 - solved / sum(a.cycles for a in result.agents), 3)
+    # the second league: six a side, every agent deliberating on every frame at 60 fps
+    ssl = play(MatchOptions(league="ssl-b", players=6, seed=config.match_seed, halves=1,
+                            half_seconds=config.match_seconds))
+    speed["ssl_b_match"] = round(ssl.speed, 2)
     return speed
 
 
@@ -395,7 +399,8 @@ def table(results: dict[str, Any]) -> str:
     add(f"Speed, simulated seconds per wall second: world alone {sp['world_standing']}x "
         f"(robots driving {sp['world_driving']}x); 4-against-4 match deliberating every frame "
         f"{sp['match_every_frame']}x; with the unchanged-percept shortcut "
-        f"{sp['match_reuse_unchanged']}x ({sp['reuse_share']:.0%} of cycles reused)")
+        f"{sp['match_reuse_unchanged']}x ({sp['reuse_share']:.0%} of cycles reused); "
+        f"6-against-6 ssl-b match at 60 fps {sp['ssl_b_match']}x")
     t = results["tournament"]
     runs = t["runs"]
     add("")
@@ -440,6 +445,9 @@ def goals(results: dict[str, Any]) -> list[dict[str, Any]]:
                   "value": f"{speed}x (every frame solved); "
                            f"{results['speed']['match_reuse_unchanged']}x with the shortcut",
                   "met": speed >= 20})
+    ssl = results["speed"]["ssl_b_match"]
+    found.append({"goal": "a 6-against-6 ssl-b match of 2 x 300 s in under 5 minutes (2x real "
+                          "time)", "value": f"{ssl}x", "met": ssl >= 2.0})
     return found
 
 
