@@ -78,11 +78,9 @@ class Mover:
         distance = offset.length
         u = unit(offset)
         v = u * min(speed, math.sqrt(2 * BRAKE * distance), 4.0 * distance)
-        for key in view.robot_keys():
-            if key == (view.team, self.context.me):
-                continue
-            other = view.seen_robot(key)
-            if other is None:
+        mine = (view.team, self.context.me)
+        for key, other in view.seen_all()[1].items():
+            if other is None or key == mine:
                 continue
             rel = other.point - me.point
             along, lateral = rel.dot(u), u.cross(rel)
@@ -164,13 +162,9 @@ class Mover:
     def _contested(self, ball: Vec2d) -> bool:
         """Whether another robot is at the ball (within 0.25 m)."""
         view = self.context.view
-        for key in view.robot_keys():
-            if key == (view.team, self.context.me):
-                continue
-            other = view.seen_robot(key)
-            if other is not None and (other.point - ball).length < 0.25:
-                return True
-        return False
+        mine = (view.team, self.context.me)
+        return any(other is not None and key != mine and (other.point - ball).length < 0.25
+                   for key, other in view.seen_all()[1].items())
 
 
 def _outside(point: Vec2d, centre: Vec2d, radius: float, half_length: float,

@@ -166,6 +166,13 @@ class TeamView:
     def seen_robot(self, key: Key) -> Seen | None:
         return self._seen(self.robots.get(key), rolling=False)
 
+    def seen_all(self) -> tuple[Seen | None, dict[Key, Seen | None]]:
+        """The ball and every robot as seen now, made once per frame for the whole team."""
+        if self._frame is None:  # the first agent of the frame: update() cleared it
+            self._frame = (self.seen_ball(),
+                           {key: self.seen_robot(key) for key in self.robot_keys()})
+        return self._frame
+
     def robot_keys(self) -> list[Key]:
         return [(t, n) for t in (self.team, other_team(self.team)) for n in range(self.players)]
 
@@ -183,10 +190,7 @@ class TeamView:
         cfg, geo = self.config, self.geometry
         atoms: list[clingo.Symbol] = []
         zone, lane = geo.zone, geo.lane
-        if self._frame is None:  # the first agent of the frame: update() cleared it
-            self._frame = (self.seen_ball(),
-                           {key: self.seen_robot(key) for key in self.robot_keys()})
-        ball, robots = self._frame
+        ball, robots = self.seen_all()
         ball_name = "ball"
         # where everything is, or that it is stale or lost
         if ball is None:

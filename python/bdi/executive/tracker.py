@@ -19,12 +19,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import numpy as np
-import numpy.typing as npt
-
 from soccersim.frame import wrap_angle
-
-Matrix = npt.NDArray[np.float64]
 
 #: chi-square quantiles at 99.9%: one degree of freedom (orientation), two (position)
 GATE_1D = 10.83
@@ -49,53 +44,62 @@ class TrackerConfig:
 @dataclass
 class _LinearTrack:
     """A constant-velocity Kalman filter over n coordinates and their rates: the state is
-    (p_1..p_n, v_1..v_n)."""
+    (p_1..p_n, v_1..v_n). The coordinates move alike and are measured with the same noise,
+    and a track starts with the same uncertainty on each, so their covariances stay equal and
+    uncoupled: one 2 x 2 covariance (position, rate) serves every coordinate, and the filter
+    is exact in plain floats."""
 
-    x: Matrix  # the state
-    p: Matrix  # its covariance
+    x: list[float]  # the state
+    pp: float  # the variance of each position ...
+    pv: float  # ... its covariance with its rate ...
+    vv: float  # ... and the rate's variance
     time: float  # of the last detection taken
     noise: float  # the measurement's standard deviation
     rejected: int = 0  # detections rejected since the last one taken
 
     @classmethod
-    def start(cls, position: Matrix, time: float, noise: float, rate: float) -> _LinearTrack:
+    def start(cls, position: list[float], time: float, noise: float, rate: float,
+              ) -> _LinearTrack:
         """A new track at ``position``, at rest, its rates unknown to about ``rate``."""
-        n = position.size
-        x = np.concatenate([position, np.zeros(n)])
-        p = np.diag([noise ** 2] * n + [rate ** 2] * n)
-        return cls(x, p, time, noise)
+        return cls([*position, *([0.0] * len(position))], noise ** 2, 0.0, rate ** 2, time,
+                   noise)
 
     def predict(self, time: float, acceleration: float) -> None:
         dt = time - self.time
         if dt <= 0:
             return
-        n = self.x.size // 2
-        f = np.eye(2 * n)
-        f[:n, n:] = np.eye(n) * dt
-        # white-noise acceleration: the discrete process noise of a constant-velocity model
-        q1 = np.array([[dt ** 4 / 4, dt ** 3 / 2], [dt ** 3 / 2, dt ** 2]]) * acceleration ** 2
-        q = np.kron(q1, np.eye(n))
-        self.x = f @ self.x
-        self.p = f @ self.p @ f.T + q
+        n = len(self.x) // 2
+        x = self.x
+        for i in range(n):
+            x[i] += x[n + i] * dt
+        # F P F^T plus the discrete white-noise acceleration of a constant-velocity model
+        a2 = acceleration * acceleration
+        pp, pv, vv = self.pp, self.pv, self.vv
+        self.pp = pp + 2 * dt * pv + dt * dt * vv + a2 * dt ** 4 / 4
+        self.pv = pv + dt * vv + a2 * dt ** 3 / 2
+        self.vv = vv + a2 * dt * dt
         self.time = time
 
-    def innovation(self, z: Matrix, wrap: bool) -> tuple[Matrix, Matrix, float]:
-        """The innovation, its covariance's inverse and the squared Mahalanobis distance."""
-        n = z.size
-        y = z - self.x[:n]
+    def innovation(self, z: list[float], wrap: bool) -> tuple[list[float], float, float]:
+        """The innovation, its (per-coordinate) variance and the squared Mahalanobis
+        distance."""
+        y = [zi - xi for zi, xi in zip(z, self.x, strict=False)]
         if wrap:
-            y = np.array([wrap_angle(float(v)) for v in y])
-        s = self.p[:n, :n] + np.eye(n) * self.noise ** 2
-        s_inv = np.asarray(np.linalg.inv(s), dtype=np.float64)
-        return y, s_inv, float(y @ s_inv @ y)
+            y = [wrap_angle(v) for v in y]
+        s = self.pp + self.noise * self.noise
+        return y, s, sum(v * v for v in y) / s
 
-    def correct(self, y: Matrix, s_inv: Matrix) -> None:
-        n = y.size
-        k = self.p[:, :n] @ s_inv
-        self.x = self.x + k @ y
-        h = np.zeros((n, 2 * n))
-        h[:, :n] = np.eye(n)
-        self.p = (np.eye(2 * n) - k @ h) @ self.p
+    def correct(self, y: list[float], s: float) -> None:
+        n = len(y)
+        kp, kv = self.pp / s, self.pv / s
+        x = self.x
+        for i, v in enumerate(y):
+            x[i] += kp * v
+            x[n + i] += kv * v
+        pp, pv = self.pp, self.pv
+        self.pp = pp - kp * pp
+        self.pv = pv - kp * pv
+        self.vv = self.vv - kv * pv
         self.rejected = 0
 
 
@@ -130,12 +134,12 @@ class ObjectTracker:
                 theta: float | None = None, ball: bool = False) -> Track:
         """Take one detection of ``key`` taken at ``time``; the track after it."""
         cfg = self.config
-        z = np.array([x, y])
+        z = [x, y]
         acceleration = cfg.ball_acceleration if ball else cfg.robot_acceleration
         self._update(self._position, key, z, time, cfg.position_noise, cfg.initial_speed,
                      acceleration, GATE_2D, wrap=False)
         if theta is not None:
-            self._update(self._orientation, key, np.array([theta]), time, cfg.angle_noise,
+            self._update(self._orientation, key, [theta], time, cfg.angle_noise,
                          cfg.initial_turn_rate, cfg.angular_acceleration, GATE_1D, wrap=True)
         return self.track(key, time)
 
@@ -143,15 +147,16 @@ class ObjectTracker:
         """Where ``key`` is at ``time`` by its track (predicted past its last detection)."""
         pos = self._position[key]
         dt = time - pos.time
-        px, py, vx, vy = (float(v) for v in pos.x)
+        px, py, vx, vy = pos.x
         theta, omega = 0.0, 0.0
         turn = self._orientation.get(key)
         if turn is not None:
-            theta = wrap_angle(float(turn.x[0]) + float(turn.x[1]) * (time - turn.time))
-            omega = float(turn.x[1])
+            theta = wrap_angle(turn.x[0] + turn.x[1] * (time - turn.time))
+            omega = turn.x[1]
         return Track(px + vx * dt, py + vy * dt, theta, vx, vy, omega)
 
-    def _update(self, tracks: dict[object, _LinearTrack], key: object, z: Matrix, time: float,
+    def _update(self, tracks: dict[object, _LinearTrack], key: object, z: list[float],
+                time: float,
                 noise: float, rate: float, acceleration: float, gate: float,
                 wrap: bool) -> None:
         """Take detection ``z`` into ``key``'s track, or start one (its rates unknown to about
@@ -161,11 +166,11 @@ class ObjectTracker:
             tracks[key] = _LinearTrack.start(z, time, noise, rate)
             return
         track.predict(time, acceleration)
-        y, s_inv, distance = track.innovation(z, wrap)
+        y, variance, distance = track.innovation(z, wrap)
         if distance <= gate:
-            track.correct(y, s_inv)
+            track.correct(y, variance)
             if wrap:
-                track.x[0] = wrap_angle(float(track.x[0]))
+                track.x[0] = wrap_angle(track.x[0])
             return
         self.outliers += 1
         track.rejected += 1
