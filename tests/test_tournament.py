@@ -161,3 +161,16 @@ def test_bad_tournament_arguments(bdi, tmp_path: Path, arguments: tuple[str, ...
     run = bdi("tournament", *arguments, "--out", str(tmp_path / "t"))
     assert run.code == 2 and message in run.err, run.err
     assert not (tmp_path / "t" / "results.jsonl").exists()
+
+
+def test_an_ssl_b_tournament_reports_the_referees_fouls(bdi, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    out = tmp_path / "t"
+    run = bdi("tournament", "--league", "ssl-b", "--blue", "paper", "--yellow", "baseline",
+              "--pairs", "1", "--halves", "1", "--half-seconds", "4", "--workers", "0",
+              "--out", str(out))
+    assert run.code == 0, run.err
+    assert "ssl-b league" in run.out and "6 players a side" in run.out
+    assert "Fouls per match: paper" in run.out
+    lines = [json.loads(line) for line in (out / "results.jsonl").read_text().splitlines()]
+    assert len(lines) == 2 and all(set(line["fouls"]) == {"blue", "yellow"} for line in lines)
+    assert set(json.loads((out / "summary.json").read_text())["fouls"]) == {"a", "b"}

@@ -53,6 +53,10 @@ def summary_text(tournament: Tournament) -> str:
     if n:
         lines.append(f"Soccer statistics over the {2 * n} matches ({a}'s first):")
         lines += ["  " + line for line in current.statistics.text({"blue": a, "yellow": b})]
+        fouls = current.fouls
+        if fouls is not None:
+            lines.append(f"  Fouls per match: {a} {fouls['a'] / (2 * n):.1f}, "
+                         f"{b} {fouls['b'] / (2 * n):.1f}")
     if tournament.played:
         rate = 60 * tournament.played / tournament.wall_seconds if tournament.wall_seconds else 0
         lines.append(f"This run: {tournament.played} matches in {tournament.wall_seconds:.0f} s "
@@ -80,6 +84,7 @@ def summary_json(tournament: Tournament) -> dict[str, Any]:
             "elo0": spec.sprt[0], "elo1": spec.sprt[1], "alpha": spec.alpha, "beta": spec.beta,
             "llr": current.llr, "lower": lower, "upper": upper, "verdict": current.verdict},
         "statistics": current.statistics.to_json(),
+        **({} if current.fouls is None else {"fouls": current.fouls}),
         "history": [{"pairs": p.pairs, "elo": finite(p.elo), "low": finite(p.low),
                      "high": finite(p.high), "llr": p.llr} for p in current.history],
         "run": {"matches_played": tournament.played,

@@ -149,6 +149,18 @@ class Standing:
         return total
 
     @property
+    def fouls(self) -> dict[str, int] | None:
+        """Fouls summed over the matches counted, per team (A and B), when the league's
+        referee counts them (ssl-b), else None."""
+        if not self.pairs or "fouls" not in self.pairs[0].first:
+            return None
+        total = {"a": 0, "b": 0}
+        for record, colour in self.matches:
+            for team, kinds in record["fouls"].items():
+                total["a" if team == colour else "b"] += sum(kinds.values())
+        return total
+
+    @property
     def matches(self) -> list[tuple[Record, str]]:
         """Every match counted, with the colour team A played in it."""
         return [m for p in self.pairs for m in ((p.first, BLUE), (p.second, YELLOW))]
