@@ -25,7 +25,7 @@ gameStateName(halt; stop; running; ourKickoff; theirKickoff; ourFreeKick; theirF
 :- #count { S : gameState(S) } > 1.
 
 % ---- Beliefs every team may use ------------------------------------------------
-%* ballInPlay: the ball may be played (running, or our own restart). *%
-ballInPlay :- gameState(running).
-ballInPlay :- gameState(ourKickoff).
-ballInPlay :- gameState(ourFreeKick).
+%* mayPlay: we may play the ball now (play is running, or the restart is ours). *%
+mayPlay :- gameState(running).
+mayPlay :- gameState(ourKickoff).
+mayPlay :- gameState(ourFreeKick).

@@ -167,6 +167,18 @@ class Mover:
                    for key, other in view.seen_all()[1].items())
 
 
+def intercept(me: Seen, ball: Seen, speed: float = CRUISE) -> Vec2d:
+    """Where to meet a rolling ball: where it will be by the time the robot can be there
+    (the time to go there, refined twice; at most 1.5 s ahead), not where it is now."""
+    v = ball.velocity
+    if v.length < 0.5:
+        return ball.point
+    t = (ball.point - me.point).length / speed
+    for _ in range(2):
+        t = min(1.5, (ball.point + v * t - me.point).length / speed)
+    return ball.point + v * t
+
+
 def _outside(point: Vec2d, centre: Vec2d, radius: float, half_length: float,
              half_width: float) -> Vec2d:
     """The point, moved out of the circle round ``centre`` if it lies inside: straight out,
@@ -272,7 +284,8 @@ class KickPlan(OmniPlan):
             return OMNI_STOP, Status.FAILED
         if self.kicked(me, ball, aim):
             return OMNI_STOP, Status.SUCCEEDED
-        command, _ = self.mover(me).kick(ball.point, aim, self.speed(ball, aim), self.chip)
+        meet = ball.point if (ball.point - me.point).length < 0.3 else intercept(me, ball)
+        command, _ = self.mover(me).kick(meet, aim, self.speed(ball, aim), self.chip)
         return command, Status.RUNNING
 
     def kicked(self, me: Seen, ball: Seen, aim: Vec2d) -> bool:
