@@ -50,7 +50,7 @@ match: setup
 	$(BIN)/bdi match --league $(LEAGUE) --blue paper --yellow baseline --seed $(SEED) --out $(RUN)
 
 ## tournament: BLUE=A YELLOW=B [SPRT=0,20] [PAIRS=N] [HALF=T] [LEAGUE=L]: pairs, Elo, SPRT
-# on a local Ray instance, one worker per core; results and plot in runs/tournament-A-vs-B/
+# on a local Ray instance, one worker per core; results and plot in runs/tournament-L-A-vs-B/
 BLUE ?= paper
 YELLOW ?= baseline
 SPRT ?= 0,20
