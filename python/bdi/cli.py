@@ -233,7 +233,7 @@ def cmd_check(args: argparse.Namespace) -> int:
 LEAGUE_PLAYERS = {"paper": (3, 4, 4), "ssl-b": (3, 6, 6)}
 
 
-def _players(args: argparse.Namespace) -> int:
+def _players(args: argparse.Namespace) -> None:
     """--players, checked against the league's range; its default is the league's."""
     low, high, default = LEAGUE_PLAYERS[args.league]
     if args.players is None:
@@ -241,7 +241,6 @@ def _players(args: argparse.Namespace) -> int:
     elif not low <= args.players <= high:
         raise BdiError.single("usage", f"--players {args.players}: the {args.league} league "
                                        f"plays {low} to {high} robots a side")
-    return int(args.players)
 
 
 def _add_league(p: argparse.ArgumentParser) -> None:

@@ -111,15 +111,24 @@ class Referee:
             events += [goal, self._kickoff(now, other_team(scorer), "after a goal")]
         elif now - self.half_start >= self.config.half_seconds:
             events += self._end_half(now)
-        else:
-            dx, dy = ball.x - self._anchor[0], ball.y - self._anchor[1]
-            if dx * dx + dy * dy > self.config.stuck_distance ** 2:
-                self._anchor, self._anchor_time = (ball.x, ball.y), now
-            elif now - self._anchor_time >= self.config.stuck_seconds:
-                events.append(self._kickoff(
-                    now, None, f"the ball was stuck at ({ball.x:.2f}, {ball.y:.2f})",
-                    (ball.x, ball.y)))
+        elif self._stuck(now, ball.x, ball.y):
+            events.append(self._kickoff(
+                now, None, f"the ball was stuck at ({ball.x:.2f}, {ball.y:.2f})",
+                (ball.x, ball.y)))
         return events
+
+    def _moved(self, x: float, y: float) -> bool:
+        """Whether the ball is more than ``stuck_distance`` from where it was last anchored."""
+        dx, dy = x - self._anchor[0], y - self._anchor[1]
+        return dx * dx + dy * dy > self.config.stuck_distance ** 2
+
+    def _stuck(self, now: float, x: float, y: float) -> bool:
+        """Whether the ball has lain within ``stuck_distance`` of one place for
+        ``stuck_seconds``; a ball that moved farther is anchored where it is now."""
+        if self._moved(x, y):
+            self._anchor, self._anchor_time = (x, y), now
+            return False
+        return now - self._anchor_time >= self.config.stuck_seconds
 
     def _end_half(self, now: float) -> list[Event]:
         if self.half >= self.config.halves:
@@ -245,36 +254,30 @@ class SslReferee(Referee):
             self._anchor, self._anchor_time = (ball.x, ball.y), now
             events.append(Event(now, "state", self.state.team, str(self.state)))
         elif state.kind in ("kickoff", "free_kick"):
-            dx, dy = ball.x - self._anchor[0], ball.y - self._anchor[1]
-            moved = dx * dx + dy * dy > self.config.stuck_distance ** 2
+            moved = self._moved(ball.x, ball.y)
             if moved or now - state.since >= self.config.kick_seconds:
                 self.state = GameState("running", since=now)
                 self._anchor, self._anchor_time = (ball.x, ball.y), now
                 events.append(Event(now, "state", None,
                                     "running" if moved else "running (not taken in time)"))
-        elif state.kind == "running":
-            dx, dy = ball.x - self._anchor[0], ball.y - self._anchor[1]
-            if dx * dx + dy * dy > self.config.stuck_distance ** 2:
-                self._anchor, self._anchor_time = (ball.x, ball.y), now
-            elif now - self._anchor_time >= self.config.stuck_seconds:
-                self._stop(now, RUNNING)
-                event = Event(now, "stuck", None,
-                              f"the ball was stuck at ({ball.x:.2f}, {ball.y:.2f})",
-                              at=(ball.x, ball.y))
-                self.events.append(event)
-                events.append(event)
+        elif state.kind == "running" and self._stuck(now, ball.x, ball.y):
+            self._stop(now, RUNNING)
+            event = Event(now, "stuck", None,
+                          f"the ball was stuck at ({ball.x:.2f}, {ball.y:.2f})",
+                          at=(ball.x, ball.y))
+            self.events.append(event)
+            events.append(event)
         return events
 
     def _ball_out(self, now: float, x: float, y: float) -> Event:
         field = self.world.config.field
         hl, hw = field.half_length, field.half_width
         touch = self.world.last_touch
+        defending = BLUE if x < 0 else YELLOW  # the team whose half the ball left from
         if abs(y) > hw + self.world.config.ball.radius and abs(x) <= hl:
-            defending = BLUE if x < 0 else YELLOW  # nobody touched it: the half's defenders
-            team = defending if touch is None else other_team(touch[0])
+            team = defending if touch is None else other_team(touch[0])  # nobody: defenders
             kind, spot = "kick_in", (max(-hl + 0.2, min(hl - 0.2, x)), math.copysign(hw - 0.2, y))
         else:
-            defending = BLUE if x < 0 else YELLOW
             if touch is not None and touch[0] == defending:
                 team, kind = other_team(defending), "corner"
                 spot = (math.copysign(hl - 0.2, x), math.copysign(hw - 0.2, y))

@@ -45,25 +45,18 @@ class VisionServer:
             missed[0] = True  # under the robot whose dribbler holds it
         if not missed[0]:
             e = noise[0]
-            if cfg.velocities:
-                ball = BallDetection(b.x + pos * e[0], b.y + pos * e[1], b.vx + vel * e[3],
-                                     b.vy + vel * e[4])
-            else:
-                ball = BallDetection(b.x + pos * e[0], b.y + pos * e[1], 0.0, 0.0)
+            vx, vy = (b.vx + vel * e[3], b.vy + vel * e[4]) if cfg.velocities else (0.0, 0.0)
+            ball = BallDetection(b.x + pos * e[0], b.y + pos * e[1], vx, vy)
         robots = []
         for i, r in enumerate(state.robots, 1):
             if missed[i]:
                 continue
             p, e = r.pose, noise[i]
-            if cfg.velocities:
-                robots.append(RobotDetection(
-                    r.team, r.number, p.x + pos * e[0], p.y + pos * e[1],
-                    wrap_angle(p.theta + ang * e[2]), p.vx + vel * e[3], p.vy + vel * e[4],
-                    p.omega + vel * e[5]))
-            else:
-                robots.append(RobotDetection(
-                    r.team, r.number, p.x + pos * e[0], p.y + pos * e[1],
-                    wrap_angle(p.theta + ang * e[2]), 0.0, 0.0, 0.0))
+            vx, vy, omega = (p.vx + vel * e[3], p.vy + vel * e[4], p.omega + vel * e[5]) \
+                if cfg.velocities else (0.0, 0.0, 0.0)
+            robots.append(RobotDetection(
+                r.team, r.number, p.x + pos * e[0], p.y + pos * e[1],
+                wrap_angle(p.theta + ang * e[2]), vx, vy, omega))
         self.frames += 1
         self.missed += int(missed.sum())
         packet = None if dropped else VisionPacket(frame, state.time, ball, tuple(robots))

@@ -83,6 +83,28 @@ class WorldState:
     touches: int = 0
 
 
+def floor_grip(body: pymunk.Body, force: float, torque: float,
+               ) -> tuple[pymunk.Body, pymunk.PivotJoint, pymunk.GearJoint]:
+    """A robot's floor body (kinematic: it moves as the wheels would carry the robot) and
+    the joints by which the robot follows it, with at most ``force`` and ``torque`` of grip."""
+    floor = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
+    grip = pymunk.PivotJoint(floor, body, (0, 0), (0, 0))
+    grip.max_bias = 0
+    grip.max_force = force
+    turn = pymunk.GearJoint(floor, body, 0.0, 1.0)
+    turn.max_bias = 0
+    turn.max_force = torque
+    return floor, grip, turn
+
+
+def _place_at_rest(bodies: tuple[pymunk.Body, ...], x: float, y: float, theta: float) -> None:
+    for body in bodies:
+        body.position = (x, y)
+        body.angle = theta
+        body.velocity = (0, 0)
+        body.angular_velocity = 0
+
+
 class Robot:
     """One differential-drive robot: two wheels with bounded speed and acceleration."""
 
@@ -106,13 +128,8 @@ class Robot:
             shape.friction = cfg.friction
             shape.collision_type = ROBOT_TYPE
             world.shape_owner[shape] = (team, number)
-        self.floor = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
-        self.grip = pymunk.PivotJoint(self.floor, self.body, (0, 0), (0, 0))
-        self.grip.max_bias = 0
-        self.grip.max_force = cfg.drive_force
-        self.turn = pymunk.GearJoint(self.floor, self.body, 0.0, 1.0)
-        self.turn.max_bias = 0
-        self.turn.max_force = cfg.turn_torque
+        self.floor, self.grip, self.turn = floor_grip(self.body, cfg.drive_force,
+                                                      cfg.turn_torque)
         world.space.add(self.body, *self.shapes, self.floor, self.grip, self.turn)
         self.target = (0.0, 0.0)  # commanded wheel speeds (left, right)
         self.left = self.right = 0.0  # actual wheel speeds
@@ -142,11 +159,7 @@ class Robot:
 
     def place(self, x: float, y: float, theta: float) -> None:
         """Put the robot somewhere, at rest, wheels stopped."""
-        for body in (self.body, self.floor):
-            body.position = (x, y)
-            body.angle = theta
-            body.velocity = (0, 0)
-            body.angular_velocity = 0
+        _place_at_rest((self.body, self.floor), x, y, theta)
         self.target = (0.0, 0.0)
         self.left = self.right = 0.0
         self._floor_still = True
@@ -188,13 +201,8 @@ class OmniRobot:
         shape.filter = pymunk.ShapeFilter(categories=ROBOT_CATEGORY)
         world.shape_owner[shape] = (team, number)
         self.shapes = [shape]
-        self.floor = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
-        self.grip = pymunk.PivotJoint(self.floor, self.body, (0, 0), (0, 0))
-        self.grip.max_bias = 0
-        self.grip.max_force = cfg.drive_force
-        self.turn = pymunk.GearJoint(self.floor, self.body, 0.0, 1.0)
-        self.turn.max_bias = 0
-        self.turn.max_force = cfg.turn_torque
+        self.floor, self.grip, self.turn = floor_grip(self.body, cfg.drive_force,
+                                                      cfg.turn_torque)
         world.space.add(self.body, shape, self.floor, self.grip, self.turn)
         self.target = (0.0, 0.0, 0.0)  # commanded vx, vy (its frame), omega
         self.velocity = pymunk.Vec2d(0.0, 0.0)  # the floor body's, in the world's frame
@@ -246,11 +254,7 @@ class OmniRobot:
 
     def place(self, x: float, y: float, theta: float) -> None:
         """Put the robot somewhere, at rest, its kicker disarmed and dribbler off."""
-        for body in (self.body, self.floor):
-            body.position = (x, y)
-            body.angle = theta
-            body.velocity = (0, 0)
-            body.angular_velocity = 0
+        _place_at_rest((self.body, self.floor), x, y, theta)
         self.target = (0.0, 0.0, 0.0)
         self.velocity = pymunk.Vec2d(0.0, 0.0)
         self.omega = 0.0
@@ -311,7 +315,7 @@ class World:
         if self.config.field.run_off > 0:
             self._build_boundary()
             return
-        f, p = self.config.field, self.config.physics
+        f = self.config.field
         hl, hw, gw, gd, c, r = (f.half_length, f.half_width, f.goal_width / 2, f.goal_depth,
                                 f.corner, f.wall_radius)
         # the outline, counter-clockwise from the blue goal's lower post, walls just outside
@@ -328,6 +332,12 @@ class World:
             x0, x1 = side * hl_r, side * (hl + gd + r)
             segments += [((x0, -post), (x1, -post)), ((x1, -post), (x1, post)),
                          ((x1, post), (x0, post))]
+        self._add_walls(segments)
+
+    def _add_walls(self, segments: list[tuple[tuple[float, float], tuple[float, float]]],
+                   ) -> None:
+        """The walls, segments ``wall_radius`` thick on the static body."""
+        p, r = self.config.physics, self.config.field.wall_radius
         static = self.space.static_body
         self.walls = []
         for a, b in segments:
@@ -341,7 +351,7 @@ class World:
     def _build_boundary(self) -> None:
         """A run-off area: boundary walls ``run_off`` beyond the lines, and each goal's two
         sides and back standing free behind its goal line (their inner faces on the mouth)."""
-        f, p = self.config.field, self.config.physics
+        f = self.config.field
         hl, hw, gw, gd, r = (f.half_length, f.half_width, f.goal_width / 2, f.goal_depth,
                              f.wall_radius)
         bx, by = hl + f.run_off + r, hw + f.run_off + r
@@ -351,15 +361,7 @@ class World:
             x0, x1 = side * hl, side * (hl + gd + r)
             segments += [((x0, -gw - r), (x1, -gw - r)), ((x1, -gw - r), (x1, gw + r)),
                          ((x1, gw + r), (x0, gw + r))]
-        static = self.space.static_body
-        self.walls = []
-        for a, b in segments:
-            wall = pymunk.Segment(static, a, b, r)
-            wall.elasticity = p.wall_elasticity
-            wall.friction = p.wall_friction
-            wall.collision_type = WALL_TYPE
-            self.walls.append(wall)
-        self.space.add(*self.walls)
+        self._add_walls(segments)
 
     def _build_ball(self) -> None:
         cfg = self.config.ball
@@ -447,13 +449,16 @@ class World:
             if self.time >= self._landing_at - 1e-9:
                 self._landing_at = None
                 self.ball_shape.filter = pymunk.ShapeFilter()
-                self.rolling.max_force = self.config.ball.mass * \
-                    self.config.ball.rolling_deceleration
+                self._start_rolling()
                 self._start_sliding(self.ball.velocity.length)
             return
         if self._roll_below is not None and self.ball.velocity.length <= self._roll_below:
-            self._roll_below = None
-            self.rolling.max_force = self.config.ball.mass * self.config.ball.rolling_deceleration
+            self._start_rolling()
+
+    def _start_rolling(self) -> None:
+        """The ball rolls: its rolling resistance, and no sliding phase."""
+        self._roll_below = None
+        self.rolling.max_force = self.config.ball.mass * self.config.ball.rolling_deceleration
 
     def _start_holding(self, robot: OmniRobot) -> None:
         """The dribbler's spin holds the ball against the front, with at most
@@ -475,8 +480,8 @@ class World:
         self._stop_holding()
         if self._landing_at is not None:
             self.ball_shape.filter = pymunk.ShapeFilter()
-        self._landing_at = self._roll_below = None
-        self.rolling.max_force = self.config.ball.mass * self.config.ball.rolling_deceleration
+        self._landing_at = None
+        self._start_rolling()
 
     # -- placing things (referee, tests)
     def place_ball(self, x: float, y: float, vx: float = 0.0, vy: float = 0.0) -> None:

@@ -107,16 +107,13 @@ class Mover:
                 v += out * inward
         if v.length > speed:
             v = v * (speed / v.length)
-        local = v.rotated(-me.theta)
-        omega = max(-TURN_MAX, min(TURN_MAX, TURN_GAIN * wrap_angle(heading - me.theta)))
-        return OmniCommand(round(local.x, 2), round(local.y, 2), round(omega, 2),
-                           kick_speed=kick, chip=chip, dribble=dribble)
+        return self.drive(v, heading, kick=kick, chip=chip, dribble=dribble)
 
     def drive(self, v: Vec2d, heading: float, *, kick: float = 0.0, chip: bool = False,
               dribble: bool = False) -> OmniCommand:
-        """Drive at ``v`` (the team's frame) while turning to ``heading``: a plan that steers
-        itself; in halt nothing moves, out of play it is ``toward``'s business (the caller
-        only drives when the ball is its to play)."""
+        """Drive at ``v`` (the team's frame) while turning to ``heading``, as a command in the
+        robot's frame; in halt nothing moves. ``toward`` ends here; a plan that steers itself
+        calls it only when the ball is its to play (the rules of stop are ``toward``'s)."""
         if self.state == "halt":
             return OMNI_STOP
         local = v.rotated(-self.me.theta)
@@ -234,13 +231,8 @@ class GotoObject(OmniPlan):
 
     def act(self, me: Seen) -> tuple[OmniCommand, Status]:
         target = _name(self.term, 0)
-        if target == "ball":
-            seen = self.context.ball()
-            reach = FRONT + 0.05
-        else:
-            key = self.context.key(target)
-            seen = None if key is None else self.context.view.seen_robot(key)
-            reach = 0.35
+        seen = self.context.seen_object(target)
+        reach = FRONT + 0.05 if target == "ball" else 0.35
         if seen is None:
             return OMNI_STOP, Status.FAILED
         if (seen.point - me.point).length < reach:
@@ -300,12 +292,10 @@ class Shoot(KickPlan):
     timeout = 8.0
 
     def aim(self, me: Seen, ball: Seen) -> Vec2d | None:
-        view = self.context.view
-        goal = view.geometry.their_goal()
-        half = view.geometry.field.goal_width / 2 - 0.12
-        seen = (view.seen_robot(key) for key in view.robot_keys() if key[0] != view.team)
-        keeper = min((r.point for r in seen if r is not None and (r.point - goal).length < 1.2),
-                     key=lambda p: (p - goal).length, default=None)
+        geo = self.context.view.geometry
+        goal = geo.their_goal()
+        half = geo.field.goal_width / 2 - 0.12
+        keeper = self.context.nearest_opponent(goal, 1.2)
         side = 1.0 if keeper is None or keeper.y <= 0 else -1.0
         return Vec2d(goal.x, side * half)
 
@@ -339,10 +329,7 @@ class Pass(KickPlan):
     ARRIVE, SLIDING = 1.5, 3.0
 
     def aim(self, me: Seen, ball: Seen) -> Vec2d | None:
-        key = self.context.key(_name(self.term, 0))
-        if key is None or key[0] != self.context.view.team:
-            return None
-        mate = self.context.view.seen_robot(key)
+        mate = self.context.seen_robot_named(_name(self.term, 0), ours=True)
         return None if mate is None else mate.point
 
     def speed(self, ball: Seen, aim: Vec2d) -> float:
@@ -438,10 +425,7 @@ class Mark(OmniPlan):
     timeout = float("inf")
 
     def act(self, me: Seen) -> tuple[OmniCommand, Status]:
-        key = self.context.key(_name(self.term, 0))
-        if key is None or key[0] == self.context.view.team:
-            return OMNI_STOP, Status.FAILED
-        seen = self.context.view.seen_robot(key)
+        seen = self.context.seen_robot_named(_name(self.term, 0), ours=False)
         if seen is None:
             return OMNI_STOP, Status.FAILED
         goal = self.context.view.geometry.own_goal()

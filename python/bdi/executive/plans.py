@@ -75,6 +75,28 @@ class Context:
         """A relative robot name (me, t1, o2) as a robot key."""
         return robot_key(self.view.team, name, self.me)
 
+    def seen_object(self, name: str) -> Seen | None:
+        """The ball, or a robot by its relative name, as seen now (None: not seen)."""
+        if name == "ball":
+            return self.ball()
+        key = self.key(name)
+        return None if key is None else self.view.seen_robot(key)
+
+    def seen_robot_named(self, name: str, ours: bool) -> Seen | None:
+        """A teammate (``ours``) or an opponent by its relative name, as seen now; None when
+        the name is not one of those, or the robot is not seen."""
+        key = self.key(name)
+        if key is None or (key[0] == self.view.team) != ours:
+            return None
+        return self.view.seen_robot(key)
+
+    def nearest_opponent(self, point: Vec2d, within: float) -> Vec2d | None:
+        """Where the opponent nearest ``point`` stands, if one is within ``within`` of it."""
+        view = self.view
+        seen = (view.seen_robot(key) for key in view.robot_keys() if key[0] != view.team)
+        near = [r.point for r in seen if r is not None and (r.point - point).length < within]
+        return min(near, key=lambda p: (p - point).length, default=None)
+
 
 class Plan(ABC):
     """A schematic plan. ``timeout`` bounds how long it may run before it fails."""
@@ -135,13 +157,8 @@ class GotoObject(Plan):
 
     def act(self, me: Seen) -> tuple[BasicAction, Status]:
         target = _name(self.term, 0)
-        if target == "ball":
-            seen = self.context.ball()
-            reach = BALL_OFFSET + 0.05
-        else:
-            key = self.context.key(target)
-            seen = None if key is None else self.context.view.seen_robot(key)
-            reach = 0.25
+        seen = self.context.seen_object(target)
+        reach = BALL_OFFSET + 0.05 if target == "ball" else 0.25
         if seen is None:
             return STOP, Status.FAILED
         action, arrived = drive_to(me, seen.point, CRUISE, tolerance=reach)
@@ -208,21 +225,13 @@ class Shoot(BallPlan):
         geo = self.context.view.geometry
         goal = geo.their_goal()
         half = geo.field.goal_width / 2 - 0.08  # inside the mouth, clear of the posts
-        keeper = self._their_keeper(goal)
+        keeper = self.context.nearest_opponent(goal, self.KEEPER_ZONE)
         if keeper is None:  # an open goal: on the side of the ball
             return Vec2d(goal.x + 0.1, max(-half, min(half, ball.point.y * 0.5)))
         # the half of the mouth their keeper is not in; kept until the keeper comes to it
         if self.side is None or keeper.y * self.side > self.SWITCH:
             self.side = -1.0 if keeper.y > 0 else 1.0
         return Vec2d(goal.x + 0.1, self.side * half)
-
-    def _their_keeper(self, goal: Vec2d) -> Vec2d | None:
-        """Where the opponent nearest the middle of their goal line stands, if it keeps it."""
-        view = self.context.view
-        seen = (view.seen_robot(key) for key in view.robot_keys() if key[0] != view.team)
-        near = [r.point for r in seen if r is not None
-                and (r.point - goal).length < self.KEEPER_ZONE]
-        return min(near, key=lambda point: (point - goal).length, default=None)
 
     def done(self, me: Seen, ball: Seen, aim: Vec2d) -> Status | None:
         toward = ball.velocity.dot(unit(aim - ball.point))
@@ -255,10 +264,7 @@ class Pass(BallPlan):
     timeout = 6.0
 
     def aim(self, me: Seen, ball: Seen) -> Vec2d | None:
-        key = self.context.key(_name(self.term, 0))
-        if key is None or key[0] != self.context.view.team:
-            return None
-        mate = self.context.view.seen_robot(key)
+        mate = self.context.seen_robot_named(_name(self.term, 0), ours=True)
         return None if mate is None else mate.point
 
 
@@ -399,10 +405,7 @@ class Mark(Plan):
     timeout = float("inf")
 
     def act(self, me: Seen) -> tuple[BasicAction, Status]:
-        key = self.context.key(_name(self.term, 0))
-        if key is None or key[0] == self.context.view.team:
-            return STOP, Status.FAILED
-        seen = self.context.view.seen_robot(key)
+        seen = self.context.seen_robot_named(_name(self.term, 0), ours=False)
         if seen is None:
             return STOP, Status.FAILED
         goal = self.context.view.geometry.own_goal()

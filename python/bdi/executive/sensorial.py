@@ -58,8 +58,7 @@ class SensorialConfig:
 #: camera gives no velocities tracks every object (the Small Size League's SSL-Vision)
 LEAGUE_SENSORIAL: dict[str, SensorialConfig] = {
     "paper": SensorialConfig(),
-    "ssl-b": SensorialConfig(stale_after=0.1, lost_after=1.0, possession_distance=0.14,
-                             possession_bearing=0.6, near=0.5, mid=1.5, moving_speed=0.3,
+    "ssl-b": SensorialConfig(possession_bearing=0.6, near=0.5, mid=1.5, moving_speed=0.3,
                              blocking_distance=0.2, tracker=TrackerConfig()),
 }
 
