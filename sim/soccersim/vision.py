@@ -34,7 +34,9 @@ class VisionServer:
         """Take this frame's image; return the packet published now (delayed), if any."""
         cfg, rng = self.config, self.rng
         n = 1 + len(state.robots)
-        noise = rng.normal(0.0, 1.0, size=(n, 6))
+        # as Python floats: numpy's scalars would carry on into every packet and make all
+        # arithmetic downstream (the tracker, the sensorial sub-layer, the plans) slower
+        noise = rng.normal(0.0, 1.0, size=(n, 6)).tolist()
         missed = rng.random(n) < cfg.miss_probability
         dropped = rng.random() < cfg.drop_probability
         pos, ang, vel = cfg.position_noise, cfg.angle_noise, cfg.velocity_noise

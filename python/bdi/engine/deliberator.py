@@ -81,6 +81,9 @@ class Deliberator:
         self._control.assign_external(self._report, False)
         self._reader = ModelReader(self._plans)
         self._true: frozenset[int] = frozenset()
+        #: the last percept whose literals were looked up, and those literals
+        self._last_percept: list[Symbol] = []
+        self._last_true: frozenset[int] = frozenset()
         self._running_literal: int | None = None
         #: the literals of the last cycle that solved, and its deliberation (the stable model
         #: depends on the literals alone, so it stays right whatever was assigned since)
@@ -127,17 +130,24 @@ class Deliberator:
     # -- step 1
     def _literals(self, percept: Sequence[Symbol], running: Symbol | None) -> Literals:
         """The program literals of a percept's atoms and of the running plan."""
-        get = self._sensed_map.get
-        found = [get(atom) for atom in percept]
-        if None in found:
-            unknown = [a for a, lit in zip(percept, found, strict=True) if lit is None]
-            raise UnknownAtoms(sorted(set(unknown)))
+        # the same atoms as last cycle, mostly the very same objects: a list comparison tries
+        # identity first, far cheaper than looking every atom up again
+        if percept == self._last_percept:
+            true = self._last_true
+        else:
+            get = self._sensed_map.get
+            found = [get(atom) for atom in percept]
+            if None in found:
+                unknown = [a for a, lit in zip(percept, found, strict=True) if lit is None]
+                raise UnknownAtoms(sorted(set(unknown)))
+            true = frozenset(found)  # type: ignore[arg-type]
+            self._last_percept, self._last_true = list(percept), true
         running_literal = None
         if running is not None:
             running_literal = self._plans_map.get(running)
             if running_literal is None:
                 raise UnknownRunningPlan(running)
-        return frozenset(found), running_literal  # type: ignore[arg-type]
+        return true, running_literal
 
     def _assign(self, literals: Literals) -> None:
         """Assign the externals that changed: sensed atoms, then the running plan."""

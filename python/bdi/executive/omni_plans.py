@@ -79,19 +79,27 @@ class Mover:
         u = unit(offset)
         v = u * min(speed, math.sqrt(2 * BRAKE * distance), 4.0 * distance)
         mine = (view.team, self.context.me)
+        # plain floats (the same arithmetic as Vec2d's): every robot, every step, every agent
+        mx, my = me.point
+        ux, uy = u
+        vx, vy = v
+        ahead = min(distance, AVOID * 2)
         for key, other in view.seen_all()[1].items():
             if other is None or key == mine:
                 continue
-            rel = other.point - me.point
-            along, lateral = rel.dot(u), u.cross(rel)
-            if 0.0 < along < min(distance, AVOID * 2) and abs(lateral) < AVOID:
+            rx, ry = other.point.x - mx, other.point.y - my
+            along, lateral = rx * ux + ry * uy, ux * ry - uy * rx
+            if 0.0 < along < ahead and abs(lateral) < AVOID:
                 # on the way: step aside, away from the side it stands on (sideways, so
                 # that two robots in each other's way pass instead of pushing head on)
                 side = -1.0 if lateral > 0 else 1.0
-                v += Vec2d(-u.y, u.x) * (side * 1.2 * (AVOID - abs(lateral)) / AVOID)
-            gap = rel.length
+                aside = side * 1.2 * (AVOID - abs(lateral)) / AVOID
+                vx, vy = vx + -uy * aside, vy + ux * aside
+            gap = math.sqrt(rx**2 + ry**2)
             if gap < 0.2:
-                v -= unit(rel) * (0.6 * (0.2 - gap) / 0.2)
+                push = unit(Vec2d(rx, ry)) * (0.6 * (0.2 - gap) / 0.2)
+                vx, vy = vx - push.x, vy - push.y
+        v = Vec2d(vx, vy)
         if ball is not None and (avoid_ball or keep_away):
             away = me.point - ball.point
             reach = KEEP_OFF if keep_away else 0.2

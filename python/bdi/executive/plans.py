@@ -61,10 +61,10 @@ class Context:
         return self.view.now
 
     def my(self) -> Seen | None:
-        return self.view.seen_robot((self.view.team, self.me))
+        return self.view.seen_all()[1].get((self.view.team, self.me))
 
     def ball(self) -> Seen | None:
-        return self.view.seen_ball()
+        return self.view.seen_all()[0]
 
     @property
     def bounds(self) -> Bounds:
@@ -80,7 +80,7 @@ class Context:
         if name == "ball":
             return self.ball()
         key = self.key(name)
-        return None if key is None else self.view.seen_robot(key)
+        return None if key is None else self.view.seen_all()[1].get(key)
 
     def seen_robot_named(self, name: str, ours: bool) -> Seen | None:
         """A teammate (``ours``) or an opponent by its relative name, as seen now; None when
@@ -88,13 +88,13 @@ class Context:
         key = self.key(name)
         if key is None or (key[0] == self.view.team) != ours:
             return None
-        return self.view.seen_robot(key)
+        return self.view.seen_all()[1].get(key)
 
     def nearest_opponent(self, point: Vec2d, within: float) -> Vec2d | None:
         """Where the opponent nearest ``point`` stands, if one is within ``within`` of it."""
-        view = self.view
-        seen = (view.seen_robot(key) for key in view.robot_keys() if key[0] != view.team)
-        near = [r.point for r in seen if r is not None and (r.point - point).length < within]
+        team, robots = self.view.team, self.view.seen_all()[1]
+        near = [r.point for key, r in robots.items()
+                if key[0] != team and r is not None and (r.point - point).length < within]
         return min(near, key=lambda p: (p - point).length, default=None)
 
 

@@ -89,11 +89,25 @@ class Seen:
     stale: bool
 
 
+@dataclass(frozen=True)
+class PerceptFrame:
+    """The part of a frame's percepts that is the same for every agent of a team: atoms that
+    name no robot, atoms that name one (predicate, robot, the arguments before and after its
+    name), and the seen points (x, y) of the robots, the ball and the goal the team attacks."""
+
+    unnamed: tuple[clingo.Symbol, ...]
+    named: tuple[tuple[str, Key, tuple[str, ...], tuple[str, ...]], ...]
+    points: dict[Key, tuple[float, float]]
+    ball: tuple[float, float] | None
+    their_goal: tuple[float, float]
+
+
 class TeamView:
     """The world model of one team: every object as its camera last saw it."""
 
     def __init__(self, team: str, field: FieldConfig, players: int,
-                 config: SensorialConfig | None = None) -> None:
+                 config: SensorialConfig | None = None,
+                 tracker: ObjectTracker | None = None) -> None:
         self.team = team
         self.d = attack_direction(team)
         self.geometry = FieldGeometry(field)
@@ -105,6 +119,8 @@ class TeamView:
         self._names: dict[tuple[Key, int], str] = {}
         #: what every agent of the team sees this frame, made once per frame
         self._frame: tuple[Seen | None, dict[Key, Seen | None]] | None = None
+        #: what every agent of the team perceives alike this frame, made once per frame
+        self._percept: PerceptFrame | None = None
         #: images taken before this time show the field before a restart moved everything
         self._restarted_at = -math.inf
         #: the referee's state of play as the team sees it (gameState/1: halt, stop,
@@ -112,31 +128,39 @@ class TeamView:
         #: without one (the paper's)
         self.game_state: str | None = None
         tracking = self.config.tracker
-        self.tracker = None if tracking is None else ObjectTracker(tracking)
+        #: the tracker of a league whose camera gives no velocities: the team's own, or one
+        #: that both teams' views share (they watch the same camera)
+        self.tracker = tracker if tracker is not None or tracking is None else \
+            ObjectTracker(tracking)
 
     # -- the world model
     def update(self, packet: VisionPacket | None, now: float) -> None:
         """Take a packet (None for a lost frame) at time ``now``."""
         self.now = now
-        self._frame = None
+        self._frame = self._percept = None
         if packet is None or packet.timestamp < self._restarted_at:
             return
         d, t = self.d, packet.timestamp
+        if self.tracker is not None:  # the camera's positions, filtered, with velocities
+            ball, robots = self.tracker.observe_packet(packet)
+            if ball is not None:
+                self.ball = Estimate(d * ball.x, d * ball.y, 0.0, d * ball.vx, d * ball.vy, t)
+            for key, r in robots:
+                self._robot(key, r.x, r.y, r.theta, r.vx, r.vy, t)
+            return
         if packet.ball is not None:
             b = packet.ball
-            x, y, vx, vy = b.x, b.y, b.vx, b.vy
-            if self.tracker is not None:
-                track = self.tracker.observe("ball", t, x, y, ball=True)
-                x, y, vx, vy = track.x, track.y, track.vx, track.vy
-            self.ball = Estimate(d * x, d * y, 0.0, d * vx, d * vy, t)
-        for r in packet.robots:
-            x, y, theta, vx, vy = r.x, r.y, r.theta, r.vx, r.vy
-            if self.tracker is not None:
-                track = self.tracker.observe((r.team, r.number), t, x, y, theta)
-                x, y, theta, vx, vy = track.x, track.y, track.theta, track.vx, track.vy
-            if d < 0:
-                theta = wrap_angle(theta + math.pi)
-            self.robots[(r.team, r.number)] = Estimate(d * x, d * y, theta, d * vx, d * vy, t)
+            self.ball = Estimate(d * b.x, d * b.y, 0.0, d * b.vx, d * b.vy, t)
+        for s in packet.robots:
+            self._robot((s.team, s.number), s.x, s.y, s.theta, s.vx, s.vy, t)
+
+    def _robot(self, key: Key, x: float, y: float, theta: float, vx: float, vy: float,
+               t: float) -> None:
+        """A robot's estimate from the field's frame into the team's."""
+        d = self.d
+        if d < 0:
+            theta = wrap_angle(theta + math.pi)
+        self.robots[key] = Estimate(d * x, d * y, theta, d * vx, d * vy, t)
 
     def restart(self, at: float) -> None:
         """The referee put the ball and the robots back in place at time ``at``: what the
@@ -186,67 +210,85 @@ class TeamView:
     # -- the percept
     def percept(self, me: int, ours: int, theirs: int) -> list[clingo.Symbol]:
         """The sensed atoms of the agent with shirt number ``me`` (asp/executive/sensorial.lp)."""
-        cfg, geo = self.config, self.geometry
-        atoms: list[clingo.Symbol] = []
-        zone, lane = geo.zone, geo.lane
-        ball, robots = self.seen_all()
-        ball_name = "ball"
-        # where everything is, or that it is stale or lost
-        if ball is None:
-            atoms.append(atom("lost", ball_name))
-        else:
-            atoms.append(atom("pos", zone(ball.point.x), lane(ball.point.y), ball_name))
-            if ball.stale:
-                atoms.append(atom("stale", ball_name))
-            if ball.velocity.x > cfg.moving_speed:
-                atoms.append(atom("ballMoving", "toThem"))
-            elif ball.velocity.x < -cfg.moving_speed:
-                atoms.append(atom("ballMoving", "toUs"))
-        for key, seen in robots.items():
-            name = self.name(key, me)
-            if seen is None:
-                atoms.append(atom("lost", name))
-                continue
-            atoms.append(atom("pos", zone(seen.point.x), lane(seen.point.y), name))
-            if seen.stale:
-                atoms.append(atom("stale", name))
-        # the ball and the robots around it
-        if ball is not None:
-            bx, by = ball.point.x, ball.point.y
-            distances = {key: math.hypot(seen.point.x - bx, seen.point.y - by)
-                         for key, seen in robots.items() if seen is not None}
-            for key, dist in distances.items():
-                bucket = "near" if dist < cfg.near else "mid" if dist < cfg.mid else "far"
-                atoms.append(atom("ballDist", self.name(key, me), bucket))
-            holder = self._holder(robots, ball, distances)
-            if holder is not None:
-                atoms.append(atom("hasBall", self.name(holder, me)))
-            if distances:
-                closest = min(distances, key=lambda k: (distances[k], k))
-                atoms.append(atom("closest", self.name(closest, me)))
-                mates = {k: v for k, v in distances.items() if k[0] == self.team}
-                if mates:
-                    mate = min(mates, key=lambda k: (mates[k], k))
-                    atoms.append(atom("closestMate", self.name(mate, me)))
+        frame = self._percept_frame()
+        atoms = list(frame.unnamed)
+        name = self.name
+        for predicate, key, before, after in frame.named:
+            atoms.append(atom(predicate, *before, name(key, me), *after))
         # the straight ways from me
-        mine = robots.get((self.team, me))
-        if mine is not None:
-            targets: list[tuple[str, Vec2d, Key | None]] = [
-                ("goal", geo.their_goal(), None)]
-            if ball is not None:
-                targets.append((ball_name, ball.point, None))
-            for key, seen in robots.items():
-                if seen is not None and key[0] == self.team and key[1] != me:
-                    targets.append((self.name(key, me), seen.point, key))
-            for target, point, target_key in targets:
-                others = (s.point for k, s in robots.items()
-                          if s is not None and k != (self.team, me) and k != target_key)
-                if blocked(mine.point, point, others, cfg.blocking_distance):
+        mine = (self.team, me)
+        start = frame.points.get(mine)
+        if start is not None:
+            margin = self.config.blocking_distance
+            targets: list[tuple[str, tuple[float, float], Key | None]] = [
+                ("goal", frame.their_goal, None)]
+            if frame.ball is not None:
+                targets.append(("ball", frame.ball, None))
+            for key, point in frame.points.items():
+                if key[0] == self.team and key != mine:
+                    targets.append((name(key, me), point, key))
+            for target, end, target_key in targets:
+                others = [p for k, p in frame.points.items() if k != mine and k != target_key]
+                if _blocked(start, end, others, margin):
                     atoms.append(atom("pathBlocked", target))
         atoms.append(atom("losing" if ours < theirs else "winning" if ours > theirs else "tied"))
         if self.game_state is not None:
             atoms.append(atom("gameState", self.game_state))
         return atoms
+
+    def _percept_frame(self) -> PerceptFrame:
+        """What every agent of the team perceives alike this frame, made by the first agent
+        to ask (update() clears it): the arithmetic over coordinates is done once per team,
+        and each agent only names the robots (me, t1, o2, ...) and traces its own ways."""
+        if self._percept is not None:
+            return self._percept
+        cfg, geo = self.config, self.geometry
+        zone, lane = geo.zone, geo.lane
+        ball, robots = self.seen_all()
+        unnamed: list[clingo.Symbol] = []
+        named: list[tuple[str, Key, tuple[str, ...], tuple[str, ...]]] = []
+        # where everything is, or that it is stale or lost
+        if ball is None:
+            unnamed.append(atom("lost", "ball"))
+        else:
+            unnamed.append(atom("pos", zone(ball.point.x), lane(ball.point.y), "ball"))
+            if ball.stale:
+                unnamed.append(atom("stale", "ball"))
+            if ball.velocity.x > cfg.moving_speed:
+                unnamed.append(atom("ballMoving", "toThem"))
+            elif ball.velocity.x < -cfg.moving_speed:
+                unnamed.append(atom("ballMoving", "toUs"))
+        points: dict[Key, tuple[float, float]] = {}
+        for key, seen in robots.items():
+            if seen is None:
+                named.append(("lost", key, (), ()))
+                continue
+            points[key] = (seen.point.x, seen.point.y)
+            named.append(("pos", key, (zone(seen.point.x), lane(seen.point.y)), ()))
+            if seen.stale:
+                named.append(("stale", key, (), ()))
+        # the ball and the robots around it
+        if ball is not None:
+            bx, by = ball.point.x, ball.point.y
+            distances = {key: math.hypot(x - bx, y - by) for key, (x, y) in points.items()}
+            for key, dist in distances.items():
+                bucket = "near" if dist < cfg.near else "mid" if dist < cfg.mid else "far"
+                named.append(("ballDist", key, (), (bucket,)))
+            holder = self._holder(robots, ball, distances)
+            if holder is not None:
+                named.append(("hasBall", holder, (), ()))
+            if distances:
+                closest = min(distances, key=lambda k: (distances[k], k))
+                named.append(("closest", closest, (), ()))
+                mates = {k: v for k, v in distances.items() if k[0] == self.team}
+                if mates:
+                    mate = min(mates, key=lambda k: (mates[k], k))
+                    named.append(("closestMate", mate, (), ()))
+        goal = geo.their_goal()
+        self._percept = PerceptFrame(
+            tuple(unnamed), tuple(named), points,
+            None if ball is None else (ball.point.x, ball.point.y), (goal.x, goal.y))
+        return self._percept
 
     def referee(self, kind: str, team: str | None) -> None:
         """Take the referee's state of play (referee.py's GameState kind and team)."""
@@ -273,15 +315,21 @@ class TeamView:
 def blocked(start: Vec2d, end: Vec2d, others: Iterable[Vec2d], margin: float) -> bool:
     """Whether some point lies within ``margin`` of the segment start-end, between its ends
     (ignoring the last ``margin`` before the end: the target itself stands there)."""
-    sx, sy = start.x, start.y
-    wx, wy = end.x - sx, end.y - sy
+    return _blocked((start.x, start.y), (end.x, end.y), [(p.x, p.y) for p in others], margin)
+
+
+def _blocked(start: tuple[float, float], end: tuple[float, float],
+             others: Iterable[tuple[float, float]], margin: float) -> bool:
+    """``blocked`` on plain (x, y) floats: it runs for every way of every robot, every frame."""
+    sx, sy = start
+    wx, wy = end[0] - sx, end[1] - sy
     length = math.hypot(wx, wy)
     if length < 1e-6:
         return False
-    ux, uy = wx / length, wy / length  # plain floats: this runs for every robot, every frame
+    ux, uy = wx / length, wy / length
     limit = length - margin
-    for p in others:
-        rx, ry = p.x - sx, p.y - sy
+    for px, py in others:
+        rx, ry = px - sx, py - sy
         along = rx * ux + ry * uy
         if 0.0 < along < limit and abs(ux * ry - uy * rx) < margin:
             return True

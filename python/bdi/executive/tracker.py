@@ -20,6 +20,7 @@ import math
 from dataclasses import dataclass
 
 from soccersim.frame import wrap_angle
+from soccersim.packets import VisionPacket
 
 #: chi-square quantiles at 99.9%: one degree of freedom (orientation), two (position)
 GATE_1D = 10.83
@@ -115,6 +116,10 @@ class Track:
     omega: float
 
 
+#: a packet's tracks: the ball's (None when the packet misses it), each detected robot's
+PacketTracks = tuple[Track | None, tuple[tuple[tuple[str, int], Track], ...]]
+
+
 class ObjectTracker:
     """The tracks of every object one camera sees, keyed by any hashable name."""
 
@@ -124,11 +129,30 @@ class ObjectTracker:
         self._orientation: dict[object, _LinearTrack] = {}
         self.outliers = 0  # detections rejected so far
         self.resets = 0  # tracks restarted after rejections in a row
+        #: the last packet taken whole, and its tracks (observe_packet)
+        self._packet: tuple[VisionPacket, PacketTracks] | None = None
 
     def forget(self) -> None:
         """Drop every track (after the referee moved everything)."""
         self._position.clear()
         self._orientation.clear()
+        self._packet = None
+
+    def observe_packet(self, packet: VisionPacket) -> PacketTracks:
+        """Take every detection of a vision packet (at its timestamp); the tracks after them:
+        the ball's (None when the packet misses it) and each detected robot's, by (team,
+        number). Both teams watch the same camera, so a match gives one tracker to both
+        teams' views: the second to take a packet gets the tracks the first made."""
+        if self._packet is not None and self._packet[0] is packet:
+            return self._packet[1]
+        t = packet.timestamp
+        b = packet.ball
+        ball = None if b is None else self.observe("ball", t, b.x, b.y, ball=True)
+        robots = tuple(((r.team, r.number), self.observe((r.team, r.number), t, r.x, r.y,
+                                                         r.theta))
+                       for r in packet.robots)
+        self._packet = (packet, (ball, robots))
+        return ball, robots
 
     def observe(self, key: object, time: float, x: float, y: float,
                 theta: float | None = None, ball: bool = False) -> Track:
