@@ -28,10 +28,12 @@ from .. import paths
 from ..compiler import DEFAULT_GROUND_LIMIT, CompiledAgent, compile_agent, engine_fingerprint
 from ..engine import SolveWatchdog
 from ..engine.budget import Budget, ConflictBudget, WallClockBudget
+from ..engine.results import Deliberation
 from ..executive.agent import RobotAgent, Step
 from ..executive.omni_plans import OMNI_PLAN_TYPES
 from ..executive.pacing import CommandPacer
 from ..executive.sensorial import LEAGUE_SENSORIAL, SensorialConfig, TeamView
+from ..executive.tracker import ObjectTracker
 from ..latency import summarize
 from ..progress import bar
 from ..symbols import SymbolText
@@ -79,6 +81,20 @@ class MatchOptions:
         return ConflictBudget(DEFAULT_CONFLICTS)
 
 
+def compile_roles(roles: list[Path], league_name: str, ground_limit: int | None,
+                  ) -> dict[Path, CompiledAgent]:
+    """Each role file compiled once, with what its league adds to the percept's vocabulary
+    (a league other than the paper's: asp/executive/LEAGUE.lp)."""
+    interface = [relative(paths.EXECUTIVE_DIR / f"{league_name}.lp")] \
+        if league_name != "paper" else []
+    compiled: dict[Path, CompiledAgent] = {}
+    for path in roles:
+        if path not in compiled:
+            compiled[path] = compile_agent([relative(path), *interface],
+                                           ground_limit=ground_limit)
+    return compiled
+
+
 #: The conflict budget of a simulated match's cycle. The shipped agents need no conflict at all
 #: (their stable model is found by propagation alone: a budget of 1 gives the same match); clasp
 #: worked through about 76,000 conflicts a second on a small hard problem on this machine, so
@@ -118,17 +134,16 @@ class Match:
             half_seconds=options.half_seconds))
         self.roles = {team: team_roles(name, options.players)
                       for team, name in ((BLUE, options.blue), (YELLOW, options.yellow))}
-        # a league other than the paper's adds to the percept's vocabulary (asp/executive)
-        interface = [relative(paths.EXECUTIVE_DIR / f"{options.league}.lp")] if ssl else []
-        compiled: dict[Path, CompiledAgent] = {}
-        for files in self.roles.values():
-            for path in files:
-                if path not in compiled:
-                    compiled[path] = compile_agent([relative(path), *interface],
-                                                   ground_limit=options.ground_limit)
+        compiled = compile_roles(
+            [path for files in self.roles.values() for path in files], options.league,
+            options.ground_limit)
         self.sim = Simulation(self.config, seed=options.seed)
         sensorial = options.sensorial or LEAGUE_SENSORIAL[options.league]
-        self.views = {team: TeamView(team, self.config.field, options.players, sensorial)
+        # both teams watch the same camera: one tracker (when the league needs one) serves
+        # both views, each taking its tracks in its own frame
+        tracker = None if sensorial.tracker is None else ObjectTracker(sensorial.tracker)
+        self.views = {team: TeamView(team, self.config.field, options.players, sensorial,
+                                     tracker)
                       for team in (BLUE, YELLOW)}
         link = self.config.command
         budget = options.budget(self.config.frame_time)
@@ -154,6 +169,9 @@ class Match:
         self.justified = {a.name: Counter[str]() for a in self.agents}
         self.selected = {a.name: Counter[str]() for a in self.agents}
         self.intended = {a.name: Counter[str]() for a in self.agents}
+        #: per agent, the last deliberation counted and what it adds to the counters
+        self._counted: dict[str, tuple[Deliberation, tuple[str, ...], tuple[str, str] | None]] \
+            = {}
         #: what the trace and the recorder print of each symbol, remembered
         self.text = SymbolText()
         self.keep_records = False
@@ -221,12 +239,21 @@ class Match:
         if step.cycle is None:
             return
         d = step.cycle.deliberation
-        for j in d.justified:
-            self.justified[agent.name][j.desire.name] += 1
-        if d.selected is not None:
-            self.selected[agent.name][d.selected.plan.name] += 1
-            rule = agent.agent.program.rule(d.selected.rule)
-            self.intended[agent.name][rule.desire_name] += 1
+        last = self._counted.get(agent.name)
+        if last is None or last[0] is not d:  # a cycle that reused its model counts the same
+            desires = tuple(j.desire.name for j in d.justified)
+            chosen = None
+            if d.selected is not None:
+                rule = agent.agent.program.rule(d.selected.rule)
+                chosen = (d.selected.plan.name, rule.desire_name)
+            last = self._counted[agent.name] = (d, desires, chosen)
+        _, desires, chosen = last
+        justified = self.justified[agent.name]
+        for desire in desires:
+            justified[desire] += 1
+        if chosen is not None:
+            self.selected[agent.name][chosen[0]] += 1
+            self.intended[agent.name][chosen[1]] += 1
 
     # -- the whole match
     def run(self, trace: Path | None = None, recorder: Recorder | None = None,
