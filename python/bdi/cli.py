@@ -18,7 +18,7 @@ import tempfile
 import threading
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import TextIO
+from typing import Any, TextIO
 
 import clingo
 
@@ -517,8 +517,154 @@ def build_parser() -> argparse.ArgumentParser:
                    "(default: 5)")
     _add_ground_limit(p)
     p.set_defaults(run=cmd_compare)
+
+    _add_network_commands(sub)
     _SUBPARSERS.update(sub.choices)
     return parser
+
+
+def _add_network_commands(sub: Any) -> None:
+    """bdi team and bdi serve: the league's protocols (bdi.ssl; specs/protocols.md)."""
+    from .ssl import net
+
+    p = sub.add_parser("team", help="run one team's agents against a world that speaks the "
+                                    "league's protocols (SSL-Vision, the game controller, "
+                                    "grSim or the simulation protocol)")
+    p.add_argument("--team", default="paper", metavar="TEAM",
+                   help="a team folder, or the name of one under asp/teams (default: paper)")
+    p.add_argument("--color", choices=("blue", "yellow"), default="blue",
+                   help="the colour the team plays (default: blue)")
+    p.add_argument("--league", choices=sorted(LEAGUE_PLAYERS), default="ssl-b",
+                   help="the league whose robots, plans and rules it plays (default: ssl-b)")
+    _add_players(p)
+    p.add_argument("--vision", default=net.VISION, metavar="ADDR:PORT",
+                   help=f"SSL-Vision's group (default: {net.VISION}; grSim sends to "
+                        f"{net.GRSIM_VISION})")
+    p.add_argument("--referee", default=net.REFEREE, metavar="ADDR:PORT",
+                   help=f"the game controller's group (default: {net.REFEREE})")
+    p.add_argument("--commands", default=f"grsim://127.0.0.1:{net.GRSIM_COMMANDS}",
+                   metavar="URL", help="where robot commands go: grsim://HOST:PORT or "
+                                       "simulation://HOST:PORT (default: grsim://127.0.0.1:"
+                                       f"{net.GRSIM_COMMANDS})")
+    p.add_argument("--interface", default="0.0.0.0", metavar="ADDR",
+                   help="the interface's address multicast is joined and sent on (default: "
+                        "any; 127.0.0.1 keeps everything on this machine)")
+    p.add_argument("--budget-ms", type=number(0.0, 60_000.0, low_open=True), metavar="MS",
+                   help="the wall-clock budget of one deliberation cycle (default: a vision "
+                        "frame)")
+    p.add_argument("--watchdog", type=number(0.01, 60.0), default=0.25, metavar="S",
+                   help="seconds without detections before every robot is stopped "
+                        "(default: 0.25)")
+    p.add_argument("--out", metavar="DIR", help="a run folder: the trace (trace.jsonl.gz) and "
+                                                "the summary go there")
+    _add_ground_limit(p)
+    p.set_defaults(run=cmd_team)
+
+    p = sub.add_parser("serve", help="run the simulated world as a simulator that speaks the "
+                                     "league's protocols")
+    _add_league(p)
+    _add_players(p)
+    p.add_argument("--seed", type=SEED, default=0, help="the world's seed (default: 0)")
+    p.add_argument("--halves", type=integer(1, 10), default=2,
+                   help="halves to play (default: 2; 1 to 10)")
+    p.add_argument("--half-seconds", type=number(0.0, 86_400.0, low_open=True), default=300.0,
+                   metavar="T", help="simulated seconds per half (default: 300)")
+    p.add_argument("--realtime", action="store_true",
+                   help="pace the frames to the wall clock (default: lock-step with the teams: "
+                        "each frame waits up to --wait for every team's commands)")
+    p.add_argument("--teams", default="blue,yellow", metavar="COLOURS",
+                   help="the teams lock-step waits for: blue,yellow, blue, yellow or none "
+                        "(default: blue,yellow)")
+    p.add_argument("--wait", type=number(0.0, 10.0), default=0.1, metavar="S",
+                   help="lock-step: the most wall-clock seconds a frame waits for the teams' "
+                        "commands (default: 0.1)")
+    p.add_argument("--vision", default=net.VISION, metavar="ADDR:PORT",
+                   help=f"where detections and geometry go (default: {net.VISION})")
+    p.add_argument("--referee", default=net.REFEREE, metavar="ADDR:PORT",
+                   help=f"where referee messages go (default: {net.REFEREE})")
+    p.add_argument("--grsim-port", type=integer(1, 65535), default=net.GRSIM_COMMANDS,
+                   metavar="PORT", help="grSim command packets are received here (default: "
+                                        f"{net.GRSIM_COMMANDS})")
+    p.add_argument("--simulation-ports", default="{blue},{yellow}".format(
+        **net.SIMULATION_CONTROL), metavar="BLUE,YELLOW",
+        help="the simulation protocol's RobotControl ports of each team (default: "
+             "{blue},{yellow})".format(**net.SIMULATION_CONTROL))
+    p.add_argument("--interface", default="0.0.0.0", metavar="ADDR",
+                   help="the interface's address multicast is sent on and commands are "
+                        "received on (default: any; 127.0.0.1 keeps everything on this machine)")
+    p.add_argument("--outage", action="append", default=[], metavar="T:S",
+                   help="the camera sends nothing from simulated second T for S seconds "
+                        "(repeatable)")
+    p.add_argument("--halt", action="append", default=[], metavar="T:S",
+                   help="the referee halts play at simulated second T for S seconds "
+                        "(repeatable; ssl-b)")
+    p.add_argument("--faults", metavar="SPEC",
+                   help="world faults, comma-separated NAME=VALUE (drop, miss, noise, delay, "
+                        "loss: as bdi match's)")
+    p.add_argument("--out", metavar="DIR", help="a folder for the summary (summary.txt)")
+    p.set_defaults(run=cmd_serve)
+
+
+def _spans(values: list[str], option: str) -> tuple[tuple[float, float], ...]:
+    """T:S options: a simulated second and a length in seconds."""
+    spans = []
+    for value in values:
+        start, sep, length = value.partition(":")
+        try:
+            span = (float(start), float(length))
+            if not sep or span[0] < 0 or span[1] <= 0 or not all(map(math.isfinite, span)):
+                raise ValueError
+        except ValueError:
+            raise BdiError.single("usage", f"{option} {value}: give T:S, a simulated second "
+                                           "(0 or more) and a length in seconds (more than 0)"
+                                  ) from None
+        spans.append(span)
+    return tuple(spans)
+
+
+def cmd_team(args: argparse.Namespace) -> int:
+    from .ssl import net
+    from .ssl.team import TeamOptions, play_team
+
+    _players(args)
+    team_roles(args.team, args.players)  # a team that cannot play is bad input, now
+    options = TeamOptions(
+        team=args.team, color=args.color, league=args.league, players=args.players,
+        vision=net.address(args.vision, "--vision"),
+        referee=net.address(args.referee, "--referee"),
+        commands=net.command_url(args.commands), interface=args.interface,
+        budget_ms=args.budget_ms, watchdog=args.watchdog, ground_limit=_ground_limit(args))
+    print(play_team(options, Path(args.out) if args.out else None), end="")
+    return EXIT_OK
+
+
+def cmd_serve(args: argparse.Namespace) -> int:
+    from .ssl import net
+    from .ssl.serve import ServeOptions, serve
+
+    _players(args)
+    blue, sep, yellow = args.simulation_ports.partition(",")
+    try:
+        ports = {"blue": int(blue), "yellow": int(yellow)}
+        if not sep or not all(0 < p < 65536 for p in ports.values()):
+            raise ValueError
+    except ValueError:
+        raise BdiError.single("usage", f"--simulation-ports {args.simulation_ports}: give "
+                                       "BLUE,YELLOW, two ports from 1 to 65535") from None
+    teams = tuple(t for t in args.teams.split(",") if t != "none")
+    if (not teams and args.teams != "none") or any(t not in ("blue", "yellow") for t in teams):
+        raise BdiError.single("usage", f"--teams {args.teams}: give blue,yellow, blue, yellow "
+                                       "or none")
+    options = ServeOptions(
+        teams=teams, league=args.league, seed=args.seed, players=args.players, halves=args.halves,
+        half_seconds=args.half_seconds, realtime=args.realtime, interface=args.interface,
+        vision=net.address(args.vision, "--vision"),
+        referee=net.address(args.referee, "--referee"), grsim_port=args.grsim_port,
+        simulation_ports=ports, wait=args.wait, outages=_spans(args.outage, "--outage"),
+        halts=_spans(args.halt, "--halt"),
+        faults=Faults.parse(args.faults or "", args.players))
+    print(serve(options, Path(args.out) if args.out else None), end="")
+    return EXIT_OK
 
 
 def _add_quiet(p: argparse.ArgumentParser) -> None:

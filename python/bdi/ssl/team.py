@@ -1,0 +1,353 @@
+"""``bdi team``: one team's agents against any world that speaks the league's protocols.
+
+The client joins the vision group (SSL-Vision's wrapper packets: detections of every camera,
+the field's geometry) and the referee's (the game controller's Referee message), and runs, for
+every vision frame, the same cycle as a simulated match: the sensorial sub-layer's world model
+(the cameras merged, the tracker's velocities), a deliberative cycle and a plan step per robot,
+and one command packet for the whole team (grSim's or the simulation protocol's). Deliberation
+has a wall-clock budget (a vision frame, unless told otherwise).
+
+What it survives, and counts: bytes that are not a message (malformed), messages of another
+kind on the same port (foreign), detections of robots it does not know, a vision outage (after
+``watchdog`` seconds without detections every robot is sent a stop each frame; play resumes
+when packets return), a halt (the referee's state of play is a percept), and SIGINT/SIGTERM (it
+stops its robots, writes its summary and trace, and exits 0). It ends at the referee's
+POST_GAME stage.
+"""
+
+from __future__ import annotations
+
+import select
+import signal
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import FrameType
+from typing import Any
+
+from soccersim import BLUE, YELLOW, league
+from soccersim.actions import OMNI_STOP, STOP, BasicAction, Command, OmniCommand
+from soccersim.config import RobotConfig
+from soccersim.frame import other_team
+
+from ..compiler import engine_fingerprint
+from ..engine import SolveWatchdog
+from ..engine.budget import WallClockBudget
+from ..executive.agent import RobotAgent
+from ..executive.geometry import FieldGeometry
+from ..executive.omni_plans import OMNI_PLAN_TYPES
+from ..executive.pacing import CommandPacer
+from ..executive.sensorial import LEAGUE_SENSORIAL, TeamView
+from ..latency import summarize
+from ..match.loop import compile_roles
+from ..match.teams import team_roles
+from ..match.trace import TraceWriter, source_hashes, step_record
+from ..symbols import SymbolText
+from .codec import (
+    Malformed,
+    RefereeReader,
+    basic_velocity,
+    field_from_geometry,
+    grsim_packet,
+    merge_cameras,
+    parse,
+    robot_control,
+)
+from .net import (
+    GRSIM_LOCAL,
+    REFEREE_GROUP,
+    VISION_GROUP,
+    Address,
+    drain,
+    receiver,
+    send,
+    sender,
+)
+from .proto.messages_robocup_ssl_detection_pb2 import SSL_DetectionFrame
+from .proto.messages_robocup_ssl_wrapper_pb2 import SSL_WrapperPacket
+from .proto.ssl_gc_referee_message_pb2 import Referee
+
+
+@dataclass(frozen=True)
+class TeamOptions:
+    team: str = "paper"
+    color: str = BLUE
+    league: str = "ssl-b"
+    players: int = 6
+    vision: Address = VISION_GROUP
+    referee: Address = REFEREE_GROUP
+    #: the protocol (grsim or simulation) and where the commands go
+    commands: tuple[str, Address] = ("grsim", GRSIM_LOCAL)
+    interface: str = "0.0.0.0"
+    budget_ms: float | None = None  # None: one vision frame of the league
+    watchdog: float = 0.25  # wall-clock seconds without detections before robots are stopped
+    ground_limit: int | None = None
+
+
+@dataclass
+class TeamCounters:
+    vision_packets: int = 0
+    geometry_packets: int = 0
+    referee_packets: int = 0
+    frames: int = 0  # vision frames the agents deliberated on
+    late: int = 0  # detection frames older than one already taken (out of order, repeated)
+    malformed: int = 0
+    foreign: int = 0  # well-formed, but not what the port carries
+    unknown_robots: int = 0
+    outages: int = 0
+    command_packets: int = 0
+    restarts: int = 0
+    referee_commands: dict[str, int] = field(default_factory=dict)
+
+
+class TeamClient:
+    """One team on the network: its world model, its agents, its sockets."""
+
+    def __init__(self, options: TeamOptions) -> None:
+        self.options = o = options
+        self.config = league(o.league)
+        roles = team_roles(o.team, o.players)
+        compiled = compile_roles(roles, o.league, o.ground_limit)
+        sensorial = LEAGUE_SENSORIAL[o.league]
+        self.view = TeamView(o.color, self.config.field, o.players, sensorial)
+        seconds = (o.budget_ms / 1000.0) if o.budget_ms else self.config.frame_time
+        self.watchdog = SolveWatchdog()
+        link = self.config.command
+        ssl = o.league != "paper"
+        self.agents = [
+            RobotAgent(o.color, n, compiled[path], self.view,
+                       pacer=CommandPacer(link.max_rate, keepalive=link.watchdog / 2),
+                       budget=WallClockBudget(seconds), watchdog=self.watchdog,
+                       plans=OMNI_PLAN_TYPES if ssl else None)
+            for n, path in enumerate(roles)]
+        self.roles = roles
+        self.referee = RefereeReader()
+        self.counters = TeamCounters()
+        self.score = {BLUE: 0, YELLOW: 0}
+        #: the referee's goalkeeper id for this team (shirt number 0 plays it)
+        self.goalkeeper = 0
+        self._cameras: dict[int, SSL_DetectionFrame] = {}
+        self._taken = -1.0  # the image time of the last frame taken
+        self._heard = time.monotonic()  # when detections last came (wall clock)
+        self._in_outage = False
+        self._stopping = False
+        self._geometry: tuple[int, int] | None = None
+        self._frame = 0
+        self.text = SymbolText()
+        self._writer: TraceWriter | None = None
+        self._vision = receiver(o.vision, o.interface)
+        self._referee = receiver(o.referee, o.interface)
+        self._out = sender(o.interface)
+
+    # -- ids and shirts
+    def _shirts(self) -> dict[str, dict[int, int]]:
+        """Robot ids to shirt numbers: the referee's goalkeeper wears 0 (and robot 0 its id)."""
+        keeper = self.goalkeeper
+        if keeper == 0 or keeper >= self.options.players:
+            return {}
+        return {self.options.color: {keeper: 0, 0: keeper}}
+
+    def _robot_id(self, number: int) -> int:
+        return self._shirts().get(self.options.color, {}).get(number, number)
+
+    # -- what comes in
+    def _take_referee(self, data: bytes) -> None:
+        try:
+            message = parse(Referee, data)
+        except Malformed:
+            self.counters.malformed += 1
+            return
+        self.counters.referee_packets += 1
+        ours, theirs = self.options.color, other_team(self.options.color)
+        infos = {BLUE: message.blue, YELLOW: message.yellow}
+        self.score = {ours: infos[ours].score, theirs: infos[theirs].score}
+        self.goalkeeper = infos[ours].goalkeeper
+        if message.HasField("blue_team_on_positive_half"):
+            ours_positive = message.blue_team_on_positive_half == (ours == BLUE)
+            d = -1.0 if ours_positive else 1.0
+            if d != self.view.d:  # the sides changed: what was seen is in the other frame
+                self.view.d = d
+                self.view.restart(message.packet_timestamp / 1e6)
+        if self.referee.take(message):
+            name = Referee.Command.Name(message.command)
+            self.counters.referee_commands[name] = self.counters.referee_commands.get(name,
+                                                                                      0) + 1
+            if message.command == Referee.STOP:  # the world may have put things back
+                self.counters.restarts += 1
+                self.view.restart(self.referee.since)
+                for agent in self.agents:
+                    agent.restart(self.referee.since)
+
+    def _take_vision(self, data: bytes) -> SSL_DetectionFrame | None:
+        """A wrapper packet: the geometry taken, the detection frame returned if it is new."""
+        try:
+            wrapper = parse(SSL_WrapperPacket, data)
+        except Malformed:
+            self.counters.malformed += 1
+            return None
+        if not wrapper.HasField("detection") and not wrapper.HasField("geometry"):
+            self.counters.foreign += 1
+            return None
+        self.counters.vision_packets += 1
+        if wrapper.HasField("geometry"):
+            self.counters.geometry_packets += 1
+            size = wrapper.geometry.field
+            if (size.field_length, size.field_width) != self._geometry:
+                self._geometry = (size.field_length, size.field_width)
+                field = field_from_geometry(wrapper.geometry, self.config.field)
+                self.view.geometry = FieldGeometry(field)
+        if not wrapper.HasField("detection"):
+            return None
+        detection = wrapper.detection
+        if detection.t_capture <= self._taken:
+            self.counters.late += 1
+            return None
+        self._cameras[detection.camera_id] = detection
+        return detection
+
+    # -- one frame
+    def _play(self, latest: SSL_DetectionFrame) -> None:
+        """Every camera's frame of this moment merged, the world model updated, and every
+        robot's cycle; one command packet for the team."""
+        window = 1.5 * self.config.frame_time
+        frames = [f for f in self._cameras.values() if latest.t_capture - f.t_capture < window]
+        merged = merge_cameras(frames, self.options.players, self._shirts())
+        self.counters.unknown_robots += merged.unknown_robots
+        self._taken = latest.t_capture
+        now = latest.t_sent
+        view = self.view
+        view.update(merged.packet, now)
+        ball = view.seen_ball()
+        self.referee.watch_ball(None if ball is None else (ball.point.x, ball.point.y), now)
+        view.referee(self.referee.kind, self.referee.team)
+        ours, theirs = self.score[self.options.color], self.score[other_team(self.options.color)]
+        actions: dict[int, Command] = {}
+        for agent in self.agents:
+            step = agent.step(ours, theirs)
+            actions[agent.number] = step.action
+            if self._writer is not None:
+                self._writer.write(step_record(self._frame, now, agent.name,
+                                               agent.agent.program, step, self.text))
+        self._frame += 1
+        self.counters.frames += 1
+        self._send(actions, now)
+
+    def _send(self, actions: dict[int, Command], now: float) -> None:
+        robot = self.config.robot
+        commands: dict[int, OmniCommand] = {}
+        for number, action in actions.items():
+            if isinstance(action, BasicAction):
+                wheel_base = robot.wheel_base if isinstance(robot, RobotConfig) else 0.12
+                command = basic_velocity(action, wheel_base)
+            else:
+                command = action
+            commands[self._robot_id(number)] = command
+        protocol, to = self.options.commands
+        data = grsim_packet(self.options.color, commands, now) if protocol == "grsim" \
+            else robot_control(commands)
+        if send(self._out, data, to):
+            self.counters.command_packets += 1
+
+    def _stop_robots(self) -> None:
+        """Every robot stopped, unasked (stamped 0: it answers no vision frame)."""
+        stop: Command = OMNI_STOP if self.options.league != "paper" else STOP
+        self._send({agent.number: stop for agent in self.agents}, 0.0)
+
+    # -- the loop
+    def run(self, trace: Path | None = None) -> None:
+        """Play until the referee's POST_GAME (or a signal)."""
+        self._writer = TraceWriter(trace, self.trace_header()) if trace else None
+        previous = {s: signal.signal(s, self._signal) for s in (signal.SIGINT, signal.SIGTERM)}
+        frame_time = self.config.frame_time
+        o = self.options
+        print(f"bdi team: {o.team} as {o.color} ready (vision {o.vision}, referee {o.referee}, "
+              f"commands {o.commands[0]}://{o.commands[1]})", file=sys.stderr, flush=True)
+        self._stop_robots()  # a team that starts stops its robots (and says it is there)
+        try:
+            while not self._stopping and not self.referee.finished:
+                select.select([self._vision, self._referee], [], [], frame_time)
+                for data, _ in drain(self._referee):
+                    self._take_referee(data)
+                newest = None
+                for data, _ in drain(self._vision):
+                    detection = self._take_vision(data)
+                    if detection is not None and (newest is None or
+                                                  detection.t_capture > newest.t_capture):
+                        newest = detection
+                wall = time.monotonic()
+                if newest is not None:
+                    self._heard = wall
+                    self._in_outage = False
+                    self._play(newest)
+                elif self._taken < 0:
+                    self._stop_robots()  # no frame yet: stopped, and saying it is there
+                elif wall - self._heard > self.options.watchdog:  # an outage
+                    if not self._in_outage:
+                        self._in_outage = True
+                        self.counters.outages += 1
+                    self._stop_robots()
+            self._stop_robots()
+        finally:
+            for s, handler in previous.items():
+                signal.signal(s, handler)
+            if self._writer is not None:
+                self._writer.close()
+            self.close()
+
+    def _signal(self, signum: int, frame: FrameType | None) -> None:
+        self._stopping = True
+
+    def close(self) -> None:
+        for sock in (self._vision, self._referee, self._out):
+            sock.close()
+        self.watchdog.close()
+
+    def trace_header(self) -> dict[str, Any]:
+        o = self.options
+        return {"trace": "bdi team", "league": o.league, "team": o.team, "color": o.color,
+                "players": o.players, "vision": str(o.vision), "referee": str(o.referee),
+                "commands": f"{o.commands[0]}://{o.commands[1]}",
+                "agents": {a.name: list(a.agent.program.files) for a in self.agents},
+                "sources": {a.name: source_hashes(a.agent.program) for a in self.agents},
+                "engine": engine_fingerprint()}
+
+    def summary(self, wall: float) -> str:
+        o, c = self.options, self.counters
+        ours, theirs = o.color, other_team(o.color)
+        lines = [f"bdi team: {o.team} as {o.color} ({o.league}), "
+                 f"vision {o.vision}, referee {o.referee}, "
+                 f"commands {o.commands[0]}://{o.commands[1]}",
+                 f"Score (the referee's): {ours} {self.score[ours]} - {self.score[theirs]} "
+                 f"{theirs}",
+                 f"Ran {wall:.1f} s: {c.frames} vision frames deliberated, "
+                 f"{c.command_packets} command packets sent",
+                 f"Packets: vision {c.vision_packets} (geometry {c.geometry_packets}), "
+                 f"referee {c.referee_packets}; malformed {c.malformed}, foreign {c.foreign}, "
+                 f"late {c.late}; unknown robots {c.unknown_robots}",
+                 f"Vision outages: {c.outages}; restarts: {c.restarts}",
+                 "Referee commands: " + (", ".join(f"{k} {v}" for k, v in
+                                                    sorted(c.referee_commands.items()))
+                                         or "none"),
+                 "",
+                 f"{'agent':10} {'role':22} {'cycles':>7} {'solved':>7} {'overruns':>8} "
+                 f"{'p50 ms':>7} {'p99 ms':>7}"]
+        for agent, path in zip(self.agents, self.roles, strict=True):
+            every = summarize(agent.counters.latencies_ms)
+            lines.append(f"{agent.name:10} {path.stem:22} {agent.counters.cycles:7} "
+                         f"{agent.deliberator.stats.solved:7} {agent.counters.overruns:8} "
+                         f"{every.median_ms:7.3f} {every.p99_ms:7.3f}")
+        return "\n".join(lines) + "\n"
+
+
+def play_team(options: TeamOptions, out: Path | None = None) -> str:
+    """Run a team client to the end; its summary (also written to ``out``/summary.txt, with
+    the trace in ``out``/trace.jsonl.gz)."""
+    client = TeamClient(options)
+    start = time.monotonic()
+    client.run(out / "trace.jsonl.gz" if out is not None else None)
+    text = client.summary(time.monotonic() - start)
+    if out is not None:
+        out.mkdir(parents=True, exist_ok=True)
+        (out / "summary.txt").write_text(text)
+    return text

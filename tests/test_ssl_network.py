@@ -1,0 +1,178 @@
+"""The protocol bridge end to end: two ``bdi team`` processes against one ``bdi serve``, over
+UDP on the loopback interface only (multicast joined and sent on 127.0.0.1, commands to
+127.0.0.1), to the final whistle; then the same with malformed and foreign packets, a vision
+outage and a referee's halt injected."""
+
+from __future__ import annotations
+
+import gzip
+import json
+import re
+import socket
+import subprocess
+import sys
+import threading
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+from bdi.ssl.net import Address, sender
+
+BDI = [sys.executable, "-m", "bdi"]
+LOOPBACK = "127.0.0.1"
+TIMEOUT = 180.0  # s for a whole match: far more than it takes
+
+
+def free_port() -> int:
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as sock:
+        sock.bind((LOOPBACK, 0))
+        port: int = sock.getsockname()[1]
+        return port
+
+
+class Network:
+    """Fresh ports for one test: the groups and the command port, all on loopback."""
+
+    def __init__(self) -> None:
+        self.vision = Address("224.5.23.2", free_port())
+        self.referee = Address("224.5.23.1", free_port())
+        self.grsim = free_port()
+
+    def common(self) -> list[str]:
+        return ["--vision", str(self.vision), "--referee", str(self.referee),
+                "--interface", LOOPBACK]
+
+    def team(self, name: str, color: str, out: Path) -> list[str]:
+        return [*BDI, "team", "--team", name, "--color", color, *self.common(),
+                "--commands", f"grsim://{LOOPBACK}:{self.grsim}", "--budget-ms", "500",
+                "--out", str(out)]
+
+    def serve(self, out: Path, seed: int, *extra: str) -> list[str]:
+        return [*BDI, "serve", "--league", "ssl-b", "--seed", str(seed), "--halves", "1",
+                *self.common(), "--grsim-port", str(self.grsim), "--wait", "2",
+                "--out", str(out), *extra]
+
+
+@pytest.fixture
+def processes() -> Iterator[list[subprocess.Popen[str]]]:
+    """Every process a test starts; any still running at its end is killed and fails it."""
+    started: list[subprocess.Popen[str]] = []
+    yield started
+    alive = [p for p in started if p.poll() is None]
+    for p in alive:
+        p.kill()
+        p.wait()
+    assert not alive, f"{len(alive)} processes were left behind"
+
+
+def start_team(argv: list[str], processes: list[subprocess.Popen[str]]
+               ) -> subprocess.Popen[str]:
+    """A team process, once it says it is ready (agents compiled, sockets open)."""
+    p = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    processes.append(p)
+    assert p.stderr is not None
+    line = p.stderr.readline()
+    assert "ready" in line, line + p.stderr.read()
+    return p
+
+
+def finish(p: subprocess.Popen[str]) -> str:
+    out, err = p.communicate(timeout=TIMEOUT)
+    assert p.returncode == 0, err
+    return out
+
+
+def trace_records(path: Path) -> list[dict[str, object]]:
+    with gzip.open(path, "rt") as f:
+        lines = [json.loads(line) for line in f]
+    assert lines[0]["trace"] == "bdi team"
+    return lines[1:]
+
+
+def test_two_teams_play_a_match_against_the_world_server_over_loopback_udp(
+        tmp_path: Path, processes: list[subprocess.Popen[str]]) -> None:
+    net = Network()
+    blue = start_team(net.team("paper", "blue", tmp_path / "blue"), processes)
+    yellow = start_team(net.team("baseline", "yellow", tmp_path / "yellow"), processes)
+    # seed 4 scores twice in 15 s (a yellow goal, its kick-off, a blue goal) in lock-step,
+    # which makes a network match as reproducible as a simulated one
+    server = subprocess.Popen(net.serve(tmp_path / "serve", 4, "--half-seconds", "15"),
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    processes.append(server)
+    served = finish(server)
+    teams = {"blue": finish(blue), "yellow": finish(yellow)}  # they end at POST_GAME
+
+    score = re.search(r"Score: blue (\d+) - (\d+) yellow", served)
+    assert score is not None, served
+    goals = int(score[1]) + int(score[2])
+    assert goals >= 1, served  # goals were scored through the network
+    assert "timed out: 0" in served, served  # every frame was answered by both teams
+    # the stops were obeyed: no robot too fast or too near the ball when it must not be
+    assert "blue stop_speed 0, stop_distance 0" in served, served
+    assert "yellow stop_speed 0, stop_distance 0" in served, served
+    for color, text in teams.items():
+        other = "yellow" if color == "blue" else "blue"
+        mine, theirs = (score[1], score[2]) if color == "blue" else (score[2], score[1])
+        assert f"{color} {mine} - {theirs} {other}" in text, text  # the referee's score
+        # the kick-offs: prepared, then started
+        assert re.search(r"PREPARE_KICKOFF_BLUE [1-9]", text), text
+        assert re.search(r"NORMAL_START [1-9]", text), text
+        assert "malformed 0, foreign 0" in text
+        assert (tmp_path / color / "summary.txt").read_text() == text
+        records = trace_records(tmp_path / color / "trace.jsonl.gz")
+        assert {r["agent"] for r in records} == {f"{color}/{n}" for n in range(6)}
+        assert max(float(str(r["time"])) for r in records) > 14.5  # to the final whistle
+    assert (tmp_path / "serve" / "summary.txt").read_text() == served
+
+
+def _inject(net: Network, stop: threading.Event, sent: dict[str, int]) -> None:
+    """Garbage and foreign messages on every port the match uses, a few a second."""
+    out = sender(LOOPBACK)
+    grsim = Address(LOOPBACK, net.grsim)
+    try:
+        while not stop.wait(0.2):
+            for to in (net.vision, net.referee, grsim):
+                out.sendto(b"\xff\xfe not a message", (to.host, to.port))
+                sent["malformed"] += 1
+            # well-formed protobuf, but nothing a vision packet carries (field 5)
+            out.sendto(b"\x28\x01", (net.vision.host, net.vision.port))
+            sent["foreign"] += 1
+    finally:
+        out.close()
+
+
+def test_malformed_packets_a_vision_outage_and_a_halt_are_survived_and_counted(
+        tmp_path: Path, processes: list[subprocess.Popen[str]]) -> None:
+    net = Network()
+    blue = start_team(net.team("paper", "blue", tmp_path / "blue"), processes)
+    yellow = start_team(net.team("baseline", "yellow", tmp_path / "yellow"), processes)
+    server = subprocess.Popen(
+        net.serve(tmp_path / "serve", 0, "--half-seconds", "10", "--outage", "3:2",
+                  "--halt", "6:1"),
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    processes.append(server)
+    stop, sent = threading.Event(), {"malformed": 0, "foreign": 0}
+    injector = threading.Thread(target=_inject, args=(net, stop, sent))
+    injector.start()
+    try:
+        served = finish(server)
+        teams = {"blue": finish(blue), "yellow": finish(yellow)}
+    finally:
+        stop.set()
+        injector.join()
+    assert sent["malformed"] > 0
+    malformed = re.search(r"Malformed packets: (\d+)", served)
+    assert malformed is not None and int(malformed[1]) > 0, served  # the grSim port's
+    for color, text in teams.items():
+        counts = re.search(r"malformed (\d+), foreign (\d+)", text)
+        assert counts is not None and int(counts[1]) > 0 and int(counts[2]) > 0, text
+        assert "Vision outages: 1;" in text, text
+        assert re.search(r"HALT [1-9]", text), text
+        records = trace_records(tmp_path / color / "trace.jsonl.gz")
+        times = [float(str(r["time"])) for r in records]
+        # the outage (3 to 5 s): no frame; after it, and after the halt, play goes on
+        assert not [t for t in times if 3.1 < t < 4.9]
+        assert len([t for t in times if t > 7.5]) > 6 * 60, text
+        halted = [r for r in records if "gameState(halt)" in r["percept"]]  # type: ignore[operator]
+        assert halted, "the halt was a percept"
