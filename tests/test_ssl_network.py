@@ -8,12 +8,15 @@ from __future__ import annotations
 import gzip
 import json
 import re
+import signal
 import socket
 import subprocess
 import sys
 import threading
+import time
 from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 import pytest
 
@@ -176,3 +179,37 @@ def test_malformed_packets_a_vision_outage_and_a_halt_are_survived_and_counted(
         assert len([t for t in times if t > 7.5]) > 6 * 60, text
         halted = [r for r in records if "gameState(halt)" in r["percept"]]  # type: ignore[operator]
         assert halted, "the halt was a percept"
+
+
+@pytest.mark.parametrize(("argv", "message"), [
+    (["team", "--vision", "224.5.23.2"], "--vision: '224.5.23.2' is not HOST:PORT"),
+    (["team", "--referee", "localhost:10003"], "--referee: 'localhost:10003' is not HOST:PORT"),
+    (["team", "--vision", "224.5.23.2:70000"], "a port from 1 to 65535"),
+    (["team", "--commands", "udp://127.0.0.1:20011"], "--commands: 'udp://127.0.0.1:20011'"),
+    (["team", "--commands", "grsim://127.0.0.1"], "--commands: '127.0.0.1' is not HOST:PORT"),
+    (["team", "--players", "7"], "--players 7: the ssl-b league plays 3 to 6"),
+    (["team", "--team", "nosuchteam"], "nosuchteam"),
+    (["serve", "--simulation-ports", "10301"], "--simulation-ports 10301: give BLUE,YELLOW"),
+    (["serve", "--teams", "red"], "--teams red: give blue,yellow"),
+    (["serve", "--outage", "3"], "--outage 3: give T:S"),
+    (["serve", "--halt", "2:-1"], "--halt 2:-1: give T:S"),
+    (["serve", "--vision", "1.2.3.4:0"], "a port from 1 to 65535"),
+])
+def test_bad_network_options_are_usage_errors(bdi: Any, argv: list[str], message: str) -> None:
+    run = bdi(*argv)
+    assert run.code == 2, run
+    assert message in run.err, run.err
+    assert "Traceback" not in run.err
+
+
+@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
+def test_a_team_stops_cleanly_on_a_signal(tmp_path: Path, signum: int,
+                                          processes: list[subprocess.Popen[str]]) -> None:
+    net = Network()
+    team = start_team(net.team("baseline", "yellow", tmp_path / "team"), processes)
+    time.sleep(0.3)  # waiting for a first frame: it sends its robots stops meanwhile
+    team.send_signal(signum)
+    out = finish(team)  # exit 0
+    assert "0 vision frames deliberated" in out
+    assert (tmp_path / "team" / "summary.txt").read_text() == out
+    assert trace_records(tmp_path / "team" / "trace.jsonl.gz") == []

@@ -541,7 +541,8 @@ def _add_network_commands(sub: Any) -> None:
                    help=f"SSL-Vision's group (default: {net.VISION}; grSim sends to "
                         f"{net.GRSIM_VISION})")
     p.add_argument("--referee", default=net.REFEREE, metavar="ADDR:PORT",
-                   help=f"the game controller's group (default: {net.REFEREE})")
+                   help=f"the game controller's group (default: {net.REFEREE}); none: no "
+                        "game controller, play runs until a signal")
     p.add_argument("--commands", default=f"grsim://127.0.0.1:{net.GRSIM_COMMANDS}",
                    metavar="URL", help="where robot commands go: grsim://HOST:PORT or "
                                        "simulation://HOST:PORT (default: grsim://127.0.0.1:"
@@ -557,6 +558,9 @@ def _add_network_commands(sub: Any) -> None:
                         "(default: 0.25)")
     p.add_argument("--out", metavar="DIR", help="a run folder: the trace (trace.jsonl.gz) and "
                                                 "the summary go there")
+    p.add_argument("--record", metavar="FILE.rrd",
+                   help="also write a rerun recording (the field as the team saw it, every "
+                        "robot's mind); it costs the loop time")
     _add_ground_limit(p)
     p.set_defaults(run=cmd_team)
 
@@ -631,10 +635,14 @@ def cmd_team(args: argparse.Namespace) -> int:
     options = TeamOptions(
         team=args.team, color=args.color, league=args.league, players=args.players,
         vision=net.address(args.vision, "--vision"),
-        referee=net.address(args.referee, "--referee"),
+        referee=None if args.referee == "none" else net.address(args.referee, "--referee"),
         commands=net.command_url(args.commands), interface=args.interface,
         budget_ms=args.budget_ms, watchdog=args.watchdog, ground_limit=_ground_limit(args))
-    print(play_team(options, Path(args.out) if args.out else None), end="")
+    record = Path(args.record) if args.record else None
+    if record is not None and not record.parent.is_dir():
+        raise BdiError.single("usage", f"--record {record}: the folder {record.parent} does "
+                                       "not exist")
+    print(play_team(options, Path(args.out) if args.out else None, record), end="")
     return EXIT_OK
 
 

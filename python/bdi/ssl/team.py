@@ -17,19 +17,22 @@ POST_GAME stage.
 
 from __future__ import annotations
 
+import math
 import select
 import signal
+import socket
 import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import FrameType
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from soccersim import BLUE, YELLOW, league
 from soccersim.actions import OMNI_STOP, STOP, BasicAction, Command, OmniCommand
 from soccersim.config import RobotConfig
 from soccersim.frame import other_team
+from soccersim.world import Pose, RobotState, WorldState
 
 from ..compiler import engine_fingerprint
 from ..engine import SolveWatchdog
@@ -40,7 +43,7 @@ from ..executive.omni_plans import OMNI_PLAN_TYPES
 from ..executive.pacing import CommandPacer
 from ..executive.sensorial import LEAGUE_SENSORIAL, TeamView
 from ..latency import summarize
-from ..match.loop import compile_roles
+from ..match.loop import FrameReport, compile_roles
 from ..match.teams import team_roles
 from ..match.trace import TraceWriter, source_hashes, step_record
 from ..symbols import SymbolText
@@ -68,6 +71,9 @@ from .proto.messages_robocup_ssl_detection_pb2 import SSL_DetectionFrame
 from .proto.messages_robocup_ssl_wrapper_pb2 import SSL_WrapperPacket
 from .proto.ssl_gc_referee_message_pb2 import Referee
 
+if TYPE_CHECKING:
+    from ..match.recording import Recorder
+
 
 @dataclass(frozen=True)
 class TeamOptions:
@@ -76,7 +82,8 @@ class TeamOptions:
     league: str = "ssl-b"
     players: int = 6
     vision: Address = VISION_GROUP
-    referee: Address = REFEREE_GROUP
+    #: the game controller's group; None: no game controller (play runs throughout)
+    referee: Address | None = REFEREE_GROUP
     #: the protocol (grsim or simulation) and where the commands go
     commands: tuple[str, Address] = ("grsim", GRSIM_LOCAL)
     interface: str = "0.0.0.0"
@@ -123,6 +130,8 @@ class TeamClient:
             for n, path in enumerate(roles)]
         self.roles = roles
         self.referee = RefereeReader()
+        if o.referee is None:  # nobody referees: play is running, and goes on until a signal
+            self.referee.kind = "running"
         self.counters = TeamCounters()
         self.score = {BLUE: 0, YELLOW: 0}
         #: the referee's goalkeeper id for this team (shirt number 0 plays it)
@@ -136,8 +145,10 @@ class TeamClient:
         self._frame = 0
         self.text = SymbolText()
         self._writer: TraceWriter | None = None
+        self._recorder: Recorder | None = None
+        self._poses: dict[int, Pose] = {}  # each robot's last seen pose (the recording's)
         self._vision = receiver(o.vision, o.interface)
-        self._referee = receiver(o.referee, o.interface)
+        self._referee = None if o.referee is None else receiver(o.referee, o.interface)
         self._out = sender(o.interface)
 
     # -- ids and shirts
@@ -223,15 +234,43 @@ class TeamClient:
         view.referee(self.referee.kind, self.referee.team)
         ours, theirs = self.score[self.options.color], self.score[other_team(self.options.color)]
         actions: dict[int, Command] = {}
+        steps, records = [], []
+        keep = self._writer is not None or self._recorder is not None
         for agent in self.agents:
             step = agent.step(ours, theirs)
             actions[agent.number] = step.action
-            if self._writer is not None:
-                self._writer.write(step_record(self._frame, now, agent.name,
-                                               agent.agent.program, step, self.text))
+            steps.append(step)
+            if keep:
+                records.append(step_record(self._frame, now, agent.name,
+                                           agent.agent.program, step, self.text))
+        if self._writer is not None:
+            for record in records:
+                self._writer.write(record)
+        if self._recorder is not None:
+            self._recorder.observe(FrameReport(
+                self._frame, now, (), tuple(steps), tuple(a.name for a in self.agents),
+                self._believed_world(now), merged.packet, tuple(records)))
         self._frame += 1
         self.counters.frames += 1
         self._send(actions, now)
+
+    def _believed_world(self, now: float) -> WorldState:
+        """The field as the team sees it (for the recording, which draws a world): the ball
+        and each of its robots where its world model has them, in the field's frame."""
+        view, d = self.view, self.view.d
+        ball = view.seen_ball()
+        ball_pose = Pose(0.0, 0.0, 0.0) if ball is None else \
+            Pose(d * ball.point.x, d * ball.point.y, 0.0)
+        robots = []
+        for agent in self.agents:
+            seen = view.seen_robot((self.options.color, agent.number))
+            pose = self._poses.get(agent.number, Pose(0.0, 0.0, 0.0))
+            if seen is not None:
+                theta = seen.theta if d > 0 else seen.theta + math.pi
+                pose = self._poses[agent.number] = Pose(d * seen.point.x, d * seen.point.y,
+                                                        theta)
+            robots.append(RobotState(self.options.color, agent.number, pose))
+        return WorldState(now, self._frame, ball_pose, tuple(robots))
 
     def _send(self, actions: dict[int, Command], now: float) -> None:
         robot = self.config.robot
@@ -255,19 +294,26 @@ class TeamClient:
         self._send({agent.number: stop for agent in self.agents}, 0.0)
 
     # -- the loop
-    def run(self, trace: Path | None = None) -> None:
-        """Play until the referee's POST_GAME (or a signal)."""
+    def run(self, trace: Path | None = None, record: Path | None = None) -> None:
+        """Play until the referee's POST_GAME (or a signal); the trace and the recording
+        (rerun) are those of a match, the recording's field as the team saw it."""
         self._writer = TraceWriter(trace, self.trace_header()) if trace else None
+        if record is not None:
+            from ..match.recording import Recorder
+
+            self._recorder = Recorder(record, self.config, [a.name for a in self.agents],
+                                      f"{Path(self.options.team).name}-{self.options.color}")
         previous = {s: signal.signal(s, self._signal) for s in (signal.SIGINT, signal.SIGTERM)}
         frame_time = self.config.frame_time
         o = self.options
-        print(f"bdi team: {o.team} as {o.color} ready (vision {o.vision}, referee {o.referee}, "
+        print(f"bdi team: {o.team} as {o.color} ready (vision {o.vision}, referee "
+              f"{o.referee or 'none'}, "
               f"commands {o.commands[0]}://{o.commands[1]})", file=sys.stderr, flush=True)
         self._stop_robots()  # a team that starts stops its robots (and says it is there)
         try:
             while not self._stopping and not self.referee.finished:
-                select.select([self._vision, self._referee], [], [], frame_time)
-                for data, _ in drain(self._referee):
+                select.select(self._sockets(), [], [], frame_time)
+                for data, _ in drain(self._referee) if self._referee is not None else ():
                     self._take_referee(data)
                 newest = None
                 for data, _ in drain(self._vision):
@@ -293,20 +339,26 @@ class TeamClient:
                 signal.signal(s, handler)
             if self._writer is not None:
                 self._writer.close()
+            if self._recorder is not None:
+                self._recorder.close()
             self.close()
 
     def _signal(self, signum: int, frame: FrameType | None) -> None:
         self._stopping = True
 
+    def _sockets(self) -> list[socket.socket]:
+        """What is listened to: the vision group, and the referee's if there is one."""
+        return [self._vision] if self._referee is None else [self._vision, self._referee]
+
     def close(self) -> None:
-        for sock in (self._vision, self._referee, self._out):
+        for sock in (*self._sockets(), self._out):
             sock.close()
         self.watchdog.close()
 
     def trace_header(self) -> dict[str, Any]:
         o = self.options
         return {"trace": "bdi team", "league": o.league, "team": o.team, "color": o.color,
-                "players": o.players, "vision": str(o.vision), "referee": str(o.referee),
+                "players": o.players, "vision": str(o.vision), "referee": str(o.referee or "none"),
                 "commands": f"{o.commands[0]}://{o.commands[1]}",
                 "agents": {a.name: list(a.agent.program.files) for a in self.agents},
                 "sources": {a.name: source_hashes(a.agent.program) for a in self.agents},
@@ -316,7 +368,7 @@ class TeamClient:
         o, c = self.options, self.counters
         ours, theirs = o.color, other_team(o.color)
         lines = [f"bdi team: {o.team} as {o.color} ({o.league}), "
-                 f"vision {o.vision}, referee {o.referee}, "
+                 f"vision {o.vision}, referee {o.referee or 'none'}, "
                  f"commands {o.commands[0]}://{o.commands[1]}",
                  f"Score (the referee's): {ours} {self.score[ours]} - {self.score[theirs]} "
                  f"{theirs}",
@@ -340,12 +392,13 @@ class TeamClient:
         return "\n".join(lines) + "\n"
 
 
-def play_team(options: TeamOptions, out: Path | None = None) -> str:
+def play_team(options: TeamOptions, out: Path | None = None, record: Path | None = None,
+              ) -> str:
     """Run a team client to the end; its summary (also written to ``out``/summary.txt, with
-    the trace in ``out``/trace.jsonl.gz)."""
+    the trace in ``out``/trace.jsonl.gz), and a rerun recording to ``record`` if given."""
     client = TeamClient(options)
     start = time.monotonic()
-    client.run(out / "trace.jsonl.gz" if out is not None else None)
+    client.run(out / "trace.jsonl.gz" if out is not None else None, record)
     text = client.summary(time.monotonic() - start)
     if out is not None:
         out.mkdir(parents=True, exist_ok=True)
