@@ -210,6 +210,7 @@ def test_a_kickoff_ends_when_the_ball_moves_or_its_time_is_up(
     ("kickoff", BLUE, Referee.PREPARE_KICKOFF_BLUE, Referee.NORMAL_START),
     ("free_kick", YELLOW, Referee.STOP, Referee.DIRECT_FREE_YELLOW),
     ("running", None, Referee.STOP, Referee.FORCE_START),  # after a stuck ball
+    ("running", None, Referee.FORCE_START, Referee.FORCE_START),  # and it stays so
     ("running", None, Referee.DIRECT_FREE_YELLOW, Referee.NORMAL_START),
 ])
 def test_the_world_states_of_play_as_commands(kind: str, team: str | None, previous: Any,

@@ -46,13 +46,14 @@ class Network:
         return ["--vision", str(self.vision), "--referee", str(self.referee),
                 "--interface", LOOPBACK]
 
-    def team(self, name: str, color: str, out: Path) -> list[str]:
-        return [*BDI, "team", "--team", name, "--color", color, *self.common(),
+    def team(self, name: str, color: str, out: Path, league: str = "ssl-b") -> list[str]:
+        return [*BDI, "team", "--team", name, "--color", color, "--league", league,
+                *self.common(),
                 "--commands", f"grsim://{LOOPBACK}:{self.grsim}", "--budget-ms", "500",
                 "--out", str(out)]
 
-    def serve(self, out: Path, seed: int, *extra: str) -> list[str]:
-        return [*BDI, "serve", "--league", "ssl-b", "--seed", str(seed), "--halves", "1",
+    def serve(self, out: Path, seed: int, *extra: str, league: str = "ssl-b") -> list[str]:
+        return [*BDI, "serve", "--league", league, "--seed", str(seed), "--halves", "1",
                 *self.common(), "--grsim-port", str(self.grsim), "--wait", "2",
                 "--out", str(out), *extra]
 
@@ -213,3 +214,29 @@ def test_a_team_stops_cleanly_on_a_signal(tmp_path: Path, signum: int,
     assert "0 vision frames deliberated" in out
     assert (tmp_path / "team" / "summary.txt").read_text() == out
     assert trace_records(tmp_path / "team" / "trace.jsonl.gz") == []
+
+
+def test_the_paper_league_plays_over_the_same_protocols(
+        tmp_path: Path, processes: list[subprocess.Popen[str]]) -> None:
+    """Differential-drive robots: basic actions go as velocities and come back as actions;
+    the camera's velocities are not on the wire, so the client tracks; the paper's rules
+    perceive no state of play (a percept they do not know would be refused every cycle)."""
+    net = Network()
+    blue = start_team(net.team("paper", "blue", tmp_path / "blue", "paper"), processes)
+    yellow = start_team(net.team("baseline", "yellow", tmp_path / "yellow", "paper"),
+                        processes)
+    server = subprocess.Popen(net.serve(tmp_path / "serve", 0, "--half-seconds", "20",
+                                        league="paper"),
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    processes.append(server)
+    served = finish(server)
+    for color, team in (("blue", blue), ("yellow", yellow)):
+        text = finish(team)
+        assert "malformed 0, foreign 0" in text, text
+        records = trace_records(tmp_path / color / "trace.jsonl.gz")
+        assert len(records) > 4 * 500
+        assert not [r for r in records if "problem" in r]  # every percept was admissible
+        assert any(r["justified"] for r in records)
+        actions = {str(r["action"]).split("(")[0] for r in records}
+        assert actions - {"stop"}, actions  # the robots were told to move
+    assert "timed out: 0" in served, served

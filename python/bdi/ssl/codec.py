@@ -188,7 +188,7 @@ _FREE_KICK = {BLUE: Referee.DIRECT_FREE_BLUE, YELLOW: Referee.DIRECT_FREE_YELLOW
 def referee_command(kind: str, team: str | None, previous: Referee.Command) -> Referee.Command:
     """The command that says a state of play (halt, stop, kickoff, free_kick, running) after
     ``previous``: a kick-off is prepared, then started (NORMAL_START); play that follows a
-    kick-off or a free kick goes on under NORMAL_START, play after a stop is a FORCE_START."""
+    kick-off or a free kick goes on under NORMAL_START, play after a stop under FORCE_START."""
     if kind == "halt":
         return Referee.HALT
     if kind == "stop":
@@ -198,7 +198,7 @@ def referee_command(kind: str, team: str | None, previous: Referee.Command) -> R
         return Referee.NORMAL_START if previous in (prepare, Referee.NORMAL_START) else prepare
     if kind == "free_kick" and team is not None:
         return _FREE_KICK[team]
-    if previous in (Referee.STOP, Referee.HALT):
+    if previous in (Referee.STOP, Referee.HALT, Referee.FORCE_START):
         return Referee.FORCE_START
     return Referee.NORMAL_START
 

@@ -32,7 +32,7 @@ from soccersim import BLUE, YELLOW, Simulation, league
 from soccersim.actions import Command, OmniCommand
 from soccersim.config import OmniRobotConfig, RobotConfig, WorldConfig
 from soccersim.packets import VisionPacket
-from soccersim.referee import GameState, SslReferee
+from soccersim.referee import Event, GameState, SslReferee
 
 from ..match.faults import Faults
 from .codec import (
@@ -192,16 +192,21 @@ class WorldServer:
         referee = self.sim.referee
         return isinstance(referee, SslReferee) and referee.halted
 
-    def _state(self) -> GameState:
+    def _state(self, now: float, events: tuple[Event, ...]) -> GameState:
         referee = self.sim.referee
         if self._halted():
             return GameState("halt")
         if isinstance(referee, SslReferee):
             return referee.state
-        return GameState("running")  # the paper's referee has no states of play
+        # the paper's referee has no states of play: a frame of stop where it put everything
+        # back (a kick-off, a stuck ball), so that the teams know, then play runs
+        if any(e.kind in ("kickoff", "stuck") for e in events):
+            return GameState("stop", since=now)
+        return GameState("running")
 
-    def _publish_referee(self, now: float, finished: bool) -> None:
-        state = self._state()
+    def _publish_referee(self, now: float, finished: bool, events: tuple[Event, ...] = (),
+                         ) -> None:
+        state = self._state(now, events)
         command = referee_command(state.kind, state.team, self._command)
         if command != self._command:
             self._command, self._counter = command, self._counter + 1
@@ -267,7 +272,7 @@ class WorldServer:
                 frame = sim.step_frame()
                 now = frame.time
                 # the referee first: a team that wakes for the frame has its state already
-                self._publish_referee(now, sim.finished)
+                self._publish_referee(now, sim.finished, frame.events)
                 published = False
                 if not self._in_outage(now):
                     published = self._publish_vision(frame.index, frame.packet, now)

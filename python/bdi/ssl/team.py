@@ -23,7 +23,7 @@ import signal
 import socket
 import sys
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from types import FrameType
 from typing import TYPE_CHECKING, Any
@@ -42,6 +42,7 @@ from ..executive.geometry import FieldGeometry
 from ..executive.omni_plans import OMNI_PLAN_TYPES
 from ..executive.pacing import CommandPacer
 from ..executive.sensorial import LEAGUE_SENSORIAL, TeamView
+from ..executive.tracker import TrackerConfig
 from ..latency import summarize
 from ..match.loop import FrameReport, compile_roles
 from ..match.teams import team_roles
@@ -98,7 +99,7 @@ class TeamCounters:
     geometry_packets: int = 0
     referee_packets: int = 0
     frames: int = 0  # vision frames the agents deliberated on
-    late: int = 0  # detection frames older than one already taken (out of order, repeated)
+    late: int = 0  # detection frames older than their camera's last (out of order, repeated)
     malformed: int = 0
     foreign: int = 0  # well-formed, but not what the port carries
     unknown_robots: int = 0
@@ -117,6 +118,8 @@ class TeamClient:
         roles = team_roles(o.team, o.players)
         compiled = compile_roles(roles, o.league, o.ground_limit)
         sensorial = LEAGUE_SENSORIAL[o.league]
+        if sensorial.tracker is None:  # SSL-Vision gives no velocities, whatever the league
+            sensorial = replace(sensorial, tracker=TrackerConfig())
         self.view = TeamView(o.color, self.config.field, o.players, sensorial)
         seconds = (o.budget_ms / 1000.0) if o.budget_ms else self.config.frame_time
         self.watchdog = SolveWatchdog()
@@ -211,11 +214,13 @@ class TeamClient:
         if not wrapper.HasField("detection"):
             return None
         detection = wrapper.detection
-        if detection.t_capture <= self._taken:
-            self.counters.late += 1
+        last = self._cameras.get(detection.camera_id)
+        if last is not None and detection.t_capture <= last.t_capture:
+            self.counters.late += 1  # this camera sent a newer image already
             return None
         self._cameras[detection.camera_id] = detection
-        return detection
+        # a camera's image of a moment already played joins the next merge
+        return detection if detection.t_capture > self._taken else None
 
     # -- one frame
     def _play(self, latest: SSL_DetectionFrame) -> None:
@@ -231,7 +236,8 @@ class TeamClient:
         view.update(merged.packet, now)
         ball = view.seen_ball()
         self.referee.watch_ball(None if ball is None else (ball.point.x, ball.point.y), now)
-        view.referee(self.referee.kind, self.referee.team)
+        if self.options.league != "paper":  # the paper's rules perceive no state of play
+            view.referee(self.referee.kind, self.referee.team)
         ours, theirs = self.score[self.options.color], self.score[other_team(self.options.color)]
         actions: dict[int, Command] = {}
         steps, records = [], []
