@@ -216,16 +216,19 @@ def test_a_team_stops_cleanly_on_a_signal(tmp_path: Path, signum: int,
     assert trace_records(tmp_path / "team" / "trace.jsonl.gz") == []
 
 
-def test_the_paper_league_plays_over_the_same_protocols(
+def test_the_paper_league_plays_over_both_command_protocols(
         tmp_path: Path, processes: list[subprocess.Popen[str]]) -> None:
     """Differential-drive robots: basic actions go as velocities and come back as actions;
     the camera's velocities are not on the wire, so the client tracks; the paper's rules
     perceive no state of play (a percept they do not know would be refused every cycle)."""
     net = Network()
+    control = free_port()  # yellow speaks the simulation protocol (RobotControl)
     blue = start_team(net.team("paper", "blue", tmp_path / "blue", "paper"), processes)
-    yellow = start_team(net.team("baseline", "yellow", tmp_path / "yellow", "paper"),
-                        processes)
+    yellow_argv = net.team("baseline", "yellow", tmp_path / "yellow", "paper")
+    yellow_argv[yellow_argv.index("--commands") + 1] = f"simulation://{LOOPBACK}:{control}"
+    yellow = start_team(yellow_argv, processes)
     server = subprocess.Popen(net.serve(tmp_path / "serve", 0, "--half-seconds", "20",
+                                        "--simulation-ports", f"{free_port()},{control}",
                                         league="paper"),
                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     processes.append(server)
@@ -240,3 +243,5 @@ def test_the_paper_league_plays_over_the_same_protocols(
         actions = {str(r["action"]).split("(")[0] for r in records}
         assert actions - {"stop"}, actions  # the robots were told to move
     assert "timed out: 0" in served, served
+    packets = re.search(r"Received: (\d+) grsim packets, (\d+) simulation packets", served)
+    assert packets is not None and int(packets[1]) > 500 and int(packets[2]) > 500, served
