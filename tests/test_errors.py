@@ -136,3 +136,16 @@ def test_script_does_not_run_when_refused(bdi, tmp_path: Path) -> None:
     for command in (["decide", str(agent), "--percept", str(agent)], ["compile", str(agent)]):
         assert bdi(*command).code == 2
     assert not marker.exists()
+
+
+def test_a_bdi_error_crosses_a_process_boundary_whole() -> None:
+    """Worker processes (the benchmarks', a tournament's) hand errors back pickled."""
+    import pickle
+
+    from bdi.errors import BdiError, Location
+
+    exc = BdiError.single("ground", "too big", Location("a.lp", 3, 4))
+    back = pickle.loads(pickle.dumps(exc))
+    assert isinstance(back, BdiError)
+    assert back.diagnostics == exc.diagnostics
+    assert str(back) == str(exc)

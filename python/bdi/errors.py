@@ -78,6 +78,11 @@ class BdiError(Exception):
         self.diagnostics = list(diagnostics)
         super().__init__("\n".join(d.render() for d in self.diagnostics))
 
+    def __reduce__(self) -> tuple[type[BdiError], tuple[list[Diagnostic]]]:
+        # rebuilt from its diagnostics (the default would pass the message as diagnostics):
+        # an error raised in a worker process reaches the parent whole
+        return type(self), (self.diagnostics,)
+
     @classmethod
     def single(cls, code: str, message: str, location: Location | None = None) -> BdiError:
         return cls([error(code, message, location)])
