@@ -245,3 +245,23 @@ def test_the_paper_league_plays_over_both_command_protocols(
     assert "timed out: 0" in served, served
     packets = re.search(r"Received: (\d+) grsim packets, (\d+) simulation packets", served)
     assert packets is not None and int(packets[1]) > 500 and int(packets[2]) > 500, served
+
+
+@pytest.mark.parametrize(("keeper", "shirts", "ids"), [
+    (0, {}, {0: 0, 3: 3}),
+    (4, {"blue": {4: 0, 0: 4}}, {0: 4, 4: 0, 3: 3}),
+    (9, {"blue": {9: 0, 0: 9}}, {0: 9, 3: 3}),  # an id beyond the team's: robot 0 sits out
+])
+def test_the_referees_goalkeeper_wears_shirt_0(keeper: int, shirts: dict[str, dict[int, int]],
+                                               ids: dict[int, int]) -> None:
+    from bdi.ssl.team import TeamClient, TeamOptions
+
+    net = Network()
+    client = TeamClient(TeamOptions(team="baseline", vision=net.vision, referee=net.referee,
+                                    interface=LOOPBACK))
+    try:
+        client.goalkeeper = keeper
+        assert client._shirts() == shirts
+        assert {n: client._robot_id(n) for n in ids} == ids
+    finally:
+        client.close()

@@ -156,9 +156,11 @@ class TeamClient:
 
     # -- ids and shirts
     def _shirts(self) -> dict[str, dict[int, int]]:
-        """Robot ids to shirt numbers: the referee's goalkeeper wears 0 (and robot 0 its id)."""
+        """Robot ids to shirt numbers: the referee's goalkeeper (any id the game controller
+        allows, 0 to 15) wears 0, and robot 0 the keeper's id (outside the team's numbers, it
+        is then an unknown robot: the team plays with the keeper and the others)."""
         keeper = self.goalkeeper
-        if keeper == 0 or keeper >= self.options.players:
+        if keeper == 0:
             return {}
         return {self.options.color: {keeper: 0, 0: keeper}}
 
