@@ -87,3 +87,15 @@ def test_multishot_never_grounds_again(tmp_path: Path) -> None:
     for _ in range(200):
         running = deliberator.cycle(space.sample() or [], running).running
     assert len(control.symbolic_atoms) <= atoms_before
+
+
+@pytest.mark.parametrize("rules", [100, 1000])
+def test_sampled_percepts_vary_whatever_the_agents_size(tmp_path: Path, rules: int) -> None:
+    """Draws from the percept space differ (clasp's phase saving once made every draw of a
+    1,000-rule agent the same percept, and the benchmarks replayed one percept)."""
+    from bdi.bench.common import synthetic_agent
+
+    agent = compile_agent([synthetic_agent(rules, tmp_path)], ground_limit=None)
+    space = PerceptSpace(agent.program, 1, ground_limit=None)
+    draws = [tuple(space.sample() or []) for _ in range(30)]
+    assert len(set(draws)) >= 25

@@ -42,7 +42,10 @@ class PerceptSpace:
     ground_limit: int | None = DEFAULT_GROUND_LIMIT
 
     def __post_init__(self) -> None:
-        args = ["--rand-freq=1", "--sign-def=rnd", f"--seed={self.seed}"]
+        # every decision random, its sign too, and no phase saving: with it (clasp turns it
+        # on for bigger programs) each solve starts from the last model's signs, and a
+        # 1,000-rule agent gave the same percept at every draw
+        args = ["--rand-freq=1", "--sign-def=rnd", "--save-progress=0", f"--seed={self.seed}"]
         self.control = clingo.Control(args, logger=lambda code, msg: None)
         with ast.ProgramBuilder(self.control) as builder:
             for stmt in self.program.directives:
