@@ -243,6 +243,13 @@ def _players(args: argparse.Namespace) -> None:
                                        f"plays {low} to {high} robots a side")
 
 
+def _add_match_length(p: argparse.ArgumentParser,
+                      halves_help: str = "halves to play (default: 2; 1 to 10)") -> None:
+    p.add_argument("--halves", type=integer(1, 10), default=2, help=halves_help)
+    p.add_argument("--half-seconds", type=number(0.0, 86_400.0, low_open=True), default=300.0,
+                   metavar="T", help="simulated seconds per half (default: 300)")
+
+
 def _add_league(p: argparse.ArgumentParser) -> None:
     p.add_argument("--league", choices=sorted(LEAGUE_PLAYERS), default="paper",
                    help="paper: the paper's league (a walled table, kit robots); ssl-b: the "
@@ -407,10 +414,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="the other team (default: baseline)")
     _add_league(p)
     p.add_argument("--seed", type=SEED, default=0, help="the match's seed (default: 0)")
-    p.add_argument("--halves", type=integer(1, 10), default=2,
-                   help="halves to play (default: 2; 1 to 10)")
-    p.add_argument("--half-seconds", type=number(0.0, 86_400.0, low_open=True), default=300.0,
-                   metavar="T", help="simulated seconds per half (default: 300)")
+    _add_match_length(p)
     _add_players(p)
     p.add_argument("--realtime", action="store_true",
                    help="pace the match to the wall clock (its budget is then the wall clock)")
@@ -455,10 +459,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="a sequential probability ratio test of H0 (the Elo difference is "
                         "ELO0) against H1 (it is ELO1), alpha = beta = 0.05, on the pentanomial "
                         "of pair scores; the tournament stops when it decides")
-    p.add_argument("--halves", type=integer(1, 10), default=2,
-                   help="halves of each match (default: 2)")
-    p.add_argument("--half-seconds", type=number(0.0, 86_400.0, low_open=True), default=300.0,
-                   metavar="T", help="simulated seconds per half (default: 300)")
+    _add_match_length(p, "halves of each match (default: 2)")
     p.add_argument("--first-seed", type=SEED, default=0, metavar="S",
                    help="the seed of the first pair; pair i plays seed S + i (default: 0)")
     _add_players(p)
@@ -537,11 +538,11 @@ def _add_network_commands(sub: Any) -> None:
     p.add_argument("--league", choices=sorted(LEAGUE_PLAYERS), default="ssl-b",
                    help="the league whose robots, plans and rules it plays (default: ssl-b)")
     _add_players(p)
-    p.add_argument("--vision", default=net.VISION, metavar="ADDR:PORT",
-                   help=f"SSL-Vision's group (default: {net.VISION}; grSim sends to "
-                        f"{net.GRSIM_VISION})")
-    p.add_argument("--referee", default=net.REFEREE, metavar="ADDR:PORT",
-                   help=f"the game controller's group (default: {net.REFEREE}); none: no "
+    p.add_argument("--vision", default=str(net.VISION_GROUP), metavar="ADDR:PORT",
+                   help=f"SSL-Vision's group (default: {net.VISION_GROUP}; grSim sends to "
+                        f"{net.GRSIM_VISION_GROUP})")
+    p.add_argument("--referee", default=str(net.REFEREE_GROUP), metavar="ADDR:PORT",
+                   help=f"the game controller's group (default: {net.REFEREE_GROUP}); none: no "
                         "game controller, play runs until a signal")
     p.add_argument("--commands", default=f"grsim://127.0.0.1:{net.GRSIM_COMMANDS}",
                    metavar="URL", help="where robot commands go: grsim://HOST:PORT or "
@@ -569,10 +570,7 @@ def _add_network_commands(sub: Any) -> None:
     _add_league(p)
     _add_players(p)
     p.add_argument("--seed", type=SEED, default=0, help="the world's seed (default: 0)")
-    p.add_argument("--halves", type=integer(1, 10), default=2,
-                   help="halves to play (default: 2; 1 to 10)")
-    p.add_argument("--half-seconds", type=number(0.0, 86_400.0, low_open=True), default=300.0,
-                   metavar="T", help="simulated seconds per half (default: 300)")
+    _add_match_length(p)
     p.add_argument("--realtime", action="store_true",
                    help="pace the frames to the wall clock (default: lock-step with the teams: "
                         "each frame waits up to --wait for every team's commands)")
@@ -582,10 +580,10 @@ def _add_network_commands(sub: Any) -> None:
     p.add_argument("--wait", type=number(0.0, 10.0), default=0.1, metavar="S",
                    help="lock-step: the most wall-clock seconds a frame waits for the teams' "
                         "commands (default: 0.1)")
-    p.add_argument("--vision", default=net.VISION, metavar="ADDR:PORT",
-                   help=f"where detections and geometry go (default: {net.VISION})")
-    p.add_argument("--referee", default=net.REFEREE, metavar="ADDR:PORT",
-                   help=f"where referee messages go (default: {net.REFEREE})")
+    p.add_argument("--vision", default=str(net.VISION_GROUP), metavar="ADDR:PORT",
+                   help=f"where detections and geometry go (default: {net.VISION_GROUP})")
+    p.add_argument("--referee", default=str(net.REFEREE_GROUP), metavar="ADDR:PORT",
+                   help=f"where referee messages go (default: {net.REFEREE_GROUP})")
     p.add_argument("--grsim-port", type=integer(1, 65535), default=net.GRSIM_COMMANDS,
                    metavar="PORT", help="grSim command packets are received here (default: "
                                         f"{net.GRSIM_COMMANDS})")

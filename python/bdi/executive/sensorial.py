@@ -229,7 +229,7 @@ class TeamView:
                     targets.append((name(key, me), point, key))
             for target, end, target_key in targets:
                 others = [p for k, p in frame.points.items() if k != mine and k != target_key]
-                if _blocked(start, end, others, margin):
+                if blocked(start, end, others, margin):
                     atoms.append(atom("pathBlocked", target))
         atoms.append(atom("losing" if ours < theirs else "winning" if ours > theirs else "tied"))
         if self.game_state is not None:
@@ -312,15 +312,11 @@ class TeamView:
         return min(holders)[1] if holders else None
 
 
-def blocked(start: Vec2d, end: Vec2d, others: Iterable[Vec2d], margin: float) -> bool:
+def blocked(start: tuple[float, float], end: tuple[float, float],
+            others: Iterable[tuple[float, float]], margin: float) -> bool:
     """Whether some point lies within ``margin`` of the segment start-end, between its ends
-    (ignoring the last ``margin`` before the end: the target itself stands there)."""
-    return _blocked((start.x, start.y), (end.x, end.y), [(p.x, p.y) for p in others], margin)
-
-
-def _blocked(start: tuple[float, float], end: tuple[float, float],
-             others: Iterable[tuple[float, float]], margin: float) -> bool:
-    """``blocked`` on plain (x, y) floats: it runs for every way of every robot, every frame."""
+    (ignoring the last ``margin`` before the end: the target itself stands there). Plain
+    (x, y) floats: it runs for every way of every robot, every frame."""
     sx, sy = start
     wx, wy = end[0] - sx, end[1] - sy
     length = math.hypot(wx, wy)

@@ -81,6 +81,14 @@ class MatchOptions:
         return ConflictBudget(DEFAULT_CONFLICTS)
 
 
+def match_world(base: WorldConfig, faults: Faults, players: int, halves: int,
+                half_seconds: float) -> WorldConfig:
+    """A league's world with a match's faults, its robots a side and its length."""
+    world = faults.world(base)
+    return world.with_(match=replace(world.match, players=players, halves=halves,
+                                     half_seconds=half_seconds))
+
+
 def compile_roles(roles: list[Path], league_name: str, ground_limit: int | None,
                   ) -> dict[Path, CompiledAgent]:
     """Each role file compiled once, with what its league adds to the percept's vocabulary
@@ -128,10 +136,8 @@ class Match:
         them; it costs time)."""
         self.options = options
         ssl = options.league != "paper"
-        base = options.faults.world(options.world or league(options.league))
-        self.config = base.with_(match=replace(
-            base.match, players=options.players, halves=options.halves,
-            half_seconds=options.half_seconds))
+        self.config = match_world(options.world or league(options.league), options.faults,
+                                  options.players, options.halves, options.half_seconds)
         self.roles = {team: team_roles(name, options.players)
                       for team, name in ((BLUE, options.blue), (YELLOW, options.yellow))}
         compiled = compile_roles(

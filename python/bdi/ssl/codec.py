@@ -359,9 +359,8 @@ def read_robot_control(control: RobotControl) -> dict[int, OmniCommand]:
             raise Malformed("wheel-velocity commands are not supported: send velocities")
         elif which == "global_velocity":
             raise Malformed("global-velocity commands are not supported: send local ones")
-        chip = r.kick_angle > 0
-        out[r.id] = OmniCommand(vx, vy, omega, r.kick_speed if r.HasField("kick_speed") else 0.0,
-                                chip=chip, dribble=r.dribbler_speed > 0)
+        out[r.id] = OmniCommand(vx, vy, omega, r.kick_speed, chip=r.kick_angle > 0,
+                                dribble=r.dribbler_speed > 0)
     return out
 
 

@@ -10,18 +10,15 @@ the servers poll them with ``select``.
 from __future__ import annotations
 
 import ipaddress
+import signal
 import socket
 import struct
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 
 from ..errors import BdiError, error
 
-#: the published defaults (python/bdi/ssl/proto/README.md)
-VISION = "224.5.23.2:10006"
-GRSIM_VISION = "224.5.23.2:10020"
-REFEREE = "224.5.23.1:10003"
-GRSIM_COMMANDS = 20011
-SIMULATION_CONTROL = {"blue": 10301, "yellow": 10302}
 #: the largest datagram read (SSL-Vision's packets are a few KiB)
 MAX_DATAGRAM = 65536
 
@@ -39,10 +36,15 @@ class Address:
         return f"{self.host}:{self.port}"
 
 
-#: the published defaults as addresses
+#: the published defaults (python/bdi/ssl/proto/README.md): SSL-Vision's group (grSim's own
+#: vision port is 10020), the game controller's, grSim's command port, and the simulation
+#: protocol's robot-control port of each team
 VISION_GROUP = Address("224.5.23.2", 10006)
+GRSIM_VISION_GROUP = Address("224.5.23.2", 10020)
 REFEREE_GROUP = Address("224.5.23.1", 10003)
+GRSIM_COMMANDS = 20011
 GRSIM_LOCAL = Address("127.0.0.1", GRSIM_COMMANDS)
+SIMULATION_CONTROL = {"blue": 10301, "yellow": 10302}
 
 
 def address(text: str, option: str) -> Address:
@@ -120,3 +122,16 @@ def send(sock: socket.socket, data: bytes, to: Address) -> bool:
     except (BlockingIOError, OSError):
         return False
     return True
+
+
+@contextmanager
+def stopped_by_signals(stop: Callable[[], None]) -> Iterator[None]:
+    """Inside, SIGINT and SIGTERM call ``stop`` (a server's loop then ends at its next turn,
+    and cleans up) instead of interrupting it; the handlers before are restored after."""
+    previous = {s: signal.signal(s, lambda signum, frame: stop())
+                for s in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        yield
+    finally:
+        for s, handler in previous.items():
+            signal.signal(s, handler)

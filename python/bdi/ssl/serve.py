@@ -20,13 +20,11 @@ from __future__ import annotations
 
 import math
 import select
-import signal
 import time
 from collections import Counter
 from collections.abc import Collection
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from pathlib import Path
-from types import FrameType
 
 from soccersim import BLUE, YELLOW, Simulation, league
 from soccersim.actions import Command, OmniCommand
@@ -35,6 +33,7 @@ from soccersim.packets import VisionPacket
 from soccersim.referee import Event, GameState, SslReferee
 
 from ..match.faults import Faults
+from ..match.loop import match_world
 from .codec import (
     Malformed,
     detection_frame,
@@ -48,13 +47,16 @@ from .codec import (
     vision_wrapper,
 )
 from .net import (
+    GRSIM_COMMANDS,
     REFEREE_GROUP,
+    SIMULATION_CONTROL,
     VISION_GROUP,
     Address,
     drain,
     receiver,
     send,
     sender,
+    stopped_by_signals,
 )
 from .proto.grSim_Packet_pb2 import grSim_Packet
 from .proto.ssl_gc_referee_message_pb2 import Referee
@@ -76,9 +78,8 @@ class ServeOptions:
     vision: Address = VISION_GROUP
     referee: Address = REFEREE_GROUP
     #: where commands are received: grSim's port, the simulation protocol's per team
-    grsim_port: int = 20011
-    simulation_ports: dict[str, int] = field(
-        default_factory=lambda: {BLUE: 10301, YELLOW: 10302})
+    grsim_port: int = GRSIM_COMMANDS
+    simulation_ports: dict[str, int] = field(default_factory=lambda: dict(SIMULATION_CONTROL))
     #: the teams lock-step waits for: before the kick-off (at most ``start_wait`` seconds of
     #: the wall clock) until each has sent a command packet, then after every frame (at most
     #: ``wait``) for the answer of each that was heard in the last second
@@ -113,15 +114,21 @@ class WorldServer:
 
     def __init__(self, options: ServeOptions) -> None:
         self.options = o = options
-        base = o.faults.world(league(o.league))
-        self.config: WorldConfig = base.with_(match=replace(
-            base.match, players=o.players, halves=o.halves, half_seconds=o.half_seconds))
+        self.config: WorldConfig = match_world(league(o.league), o.faults, o.players, o.halves,
+                                               o.half_seconds)
         self.sim = Simulation(self.config, seed=o.seed)
         self.counters = ServeCounters()
-        host = "0.0.0.0" if o.interface == "0.0.0.0" else o.interface
-        self._grsim = receiver(Address(host, o.grsim_port))
-        self._control = {team: receiver(Address(host, port))
+        self._grsim = receiver(Address(o.interface, o.grsim_port))
+        self._control = {team: receiver(Address(o.interface, port))
                          for team, port in o.simulation_ports.items()}
+        robot = self.config.robot
+        #: a differential-drive robot's wheel base (its velocity commands become basic
+        #: actions); None for omni robots, which take them as they are
+        self._wheel_base = robot.wheel_base if isinstance(robot, RobotConfig) else None
+        #: the field as SSL-Vision describes it, sent once a second
+        radius = robot.radius if isinstance(robot, OmniRobotConfig) else \
+            robot.size / math.sqrt(2)  # the paper's square robots: half the diagonal
+        self._geometry = geometry_data(self.config.field, self.config.ball.radius, radius)
         self._out = sender(o.interface)
         self._stopping = False
         #: when each team last sent commands (wall clock), and since the last frame
@@ -169,16 +176,14 @@ class WorldServer:
             self.counters.unasked += 1
             return
         self._answered.add(team)
-        robot = self.config.robot
-        paper = isinstance(robot, RobotConfig)  # differential drive: velocities to actions
-        wheel_base = robot.wheel_base if isinstance(robot, RobotConfig) else 0.0
+        wheel_base = self._wheel_base
         for number, command in commands.items():
             if not 0 <= number < self.options.players:
                 self.counters.unknown_robots += 1
                 continue
             self.counters.commands[team] += 1
-            self._pending[(team, number)] = velocity_basic(command, wheel_base) if paper \
-                else command
+            self._pending[(team, number)] = command if wheel_base is None \
+                else velocity_basic(command, wheel_base)
 
     def _deliver(self) -> None:
         """The commands of this frame to the command server, in one order (team, then shirt)
@@ -236,10 +241,8 @@ class WorldServer:
     def _publish_vision(self, index: int, packet: VisionPacket | None, now: float) -> bool:
         """The camera's packet of this frame (if it published one), with the geometry once a
         second; whether detections went out."""
-        config = self.config
-        geometry = None
-        if index % max(1, round(config.vision.fps)) == 0:
-            geometry = geometry_data(config.field, config.ball.radius, self._robot_radius())
+        geometry = self._geometry if index % max(1, round(self.config.vision.fps)) == 0 \
+            else None
         detection = None if packet is None else detection_frame(packet, t_sent=now)
         if detection is not None:
             self._published = now
@@ -250,18 +253,14 @@ class WorldServer:
         self.counters.geometry_sent += geometry is not None
         return detection is not None
 
-    def _robot_radius(self) -> float:
-        robot = self.config.robot
-        if isinstance(robot, OmniRobotConfig):
-            return robot.radius
-        return robot.size / math.sqrt(2)  # the paper's square robots: half the diagonal
-
     # -- the loop
     def run(self) -> None:
         """Play to the final whistle (or until stopped), then say so on the referee's port."""
+        with stopped_by_signals(self.stop):
+            self._loop(time.monotonic())
+
+    def _loop(self, start: float) -> None:
         o, sim = self.options, self.sim
-        start = time.monotonic()
-        previous = {s: signal.signal(s, self._signal) for s in (signal.SIGINT, signal.SIGTERM)}
         try:
             if not o.realtime and o.teams:
                 self._wait(o.start_wait, set(o.teams), self._heard.keys())
@@ -291,11 +290,10 @@ class WorldServer:
             for _ in range(3):  # the final whistle, more than once: UDP may lose one
                 self._publish_referee(sim.time, True)
         finally:
-            for s, handler in previous.items():
-                signal.signal(s, handler)
             self.close()
 
-    def _signal(self, signum: int, frame: FrameType | None) -> None:
+    def stop(self) -> None:
+        """End the match at the next frame (the final whistle is still sent)."""
         self._stopping = True
 
     def _wait(self, seconds: float, teams: set[str] | None, got: Collection[str]) -> None:

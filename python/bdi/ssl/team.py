@@ -19,19 +19,17 @@ from __future__ import annotations
 
 import math
 import select
-import signal
 import socket
 import sys
 import time
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from types import FrameType
 from typing import TYPE_CHECKING, Any
 
 from soccersim import BLUE, YELLOW, league
-from soccersim.actions import OMNI_STOP, STOP, BasicAction, Command, OmniCommand
+from soccersim.actions import OMNI_STOP, STOP, Command, OmniCommand
 from soccersim.config import RobotConfig
-from soccersim.frame import other_team
+from soccersim.frame import other_team, wrap_angle
 from soccersim.world import Pose, RobotState, WorldState
 
 from ..compiler import engine_fingerprint
@@ -67,6 +65,7 @@ from .net import (
     receiver,
     send,
     sender,
+    stopped_by_signals,
 )
 from .proto.messages_robocup_ssl_detection_pb2 import SSL_DetectionFrame
 from .proto.messages_robocup_ssl_wrapper_pb2 import SSL_WrapperPacket
@@ -91,6 +90,12 @@ class TeamOptions:
     budget_ms: float | None = None  # None: one vision frame of the league
     watchdog: float = 0.25  # wall-clock seconds without detections before robots are stopped
     ground_limit: int | None = None
+
+    @property
+    def endpoints(self) -> str:
+        """Where the team listens and sends, as its messages name it."""
+        return (f"vision {self.vision}, referee {self.referee or 'none'}, "
+                f"commands {self.commands[0]}://{self.commands[1]}")
 
 
 @dataclass
@@ -132,6 +137,9 @@ class TeamClient:
                        plans=OMNI_PLAN_TYPES if ssl else None)
             for n, path in enumerate(roles)]
         self.roles = roles
+        robot = self.config.robot
+        #: the paper's robots' wheel base: their basic actions go as velocities
+        self._wheel_base = robot.wheel_base if isinstance(robot, RobotConfig) else 0.0
         self.referee = RefereeReader()
         if o.referee is None:  # nobody referees: play is running, and goes on until a signal
             self.referee.kind = "running"
@@ -274,22 +282,18 @@ class TeamClient:
             seen = view.seen_robot((self.options.color, agent.number))
             pose = self._poses.get(agent.number, Pose(0.0, 0.0, 0.0))
             if seen is not None:
-                theta = seen.theta if d > 0 else seen.theta + math.pi
+                theta = seen.theta if d > 0 else wrap_angle(seen.theta + math.pi)
                 pose = self._poses[agent.number] = Pose(d * seen.point.x, d * seen.point.y,
                                                         theta)
             robots.append(RobotState(self.options.color, agent.number, pose))
         return WorldState(now, self._frame, ball_pose, tuple(robots))
 
     def _send(self, actions: dict[int, Command], now: float) -> None:
-        robot = self.config.robot
+        wheel_base = self._wheel_base
         commands: dict[int, OmniCommand] = {}
         for number, action in actions.items():
-            if isinstance(action, BasicAction):
-                wheel_base = robot.wheel_base if isinstance(robot, RobotConfig) else 0.12
-                command = basic_velocity(action, wheel_base)
-            else:
-                command = action
-            commands[self._robot_id(number)] = command
+            commands[self._robot_id(number)] = action if isinstance(action, OmniCommand) \
+                else basic_velocity(action, wheel_base)
         protocol, to = self.options.commands
         data = grsim_packet(self.options.color, commands, now) if protocol == "grsim" \
             else robot_control(commands)
@@ -311,13 +315,15 @@ class TeamClient:
 
             self._recorder = Recorder(record, self.config, [a.name for a in self.agents],
                                       f"{Path(self.options.team).name}-{self.options.color}")
-        previous = {s: signal.signal(s, self._signal) for s in (signal.SIGINT, signal.SIGTERM)}
         frame_time = self.config.frame_time
         o = self.options
-        print(f"bdi team: {o.team} as {o.color} ready (vision {o.vision}, referee "
-              f"{o.referee or 'none'}, "
-              f"commands {o.commands[0]}://{o.commands[1]})", file=sys.stderr, flush=True)
+        print(f"bdi team: {o.team} as {o.color} ready ({o.endpoints})", file=sys.stderr,
+              flush=True)
         self._stop_robots()  # a team that starts stops its robots (and says it is there)
+        with stopped_by_signals(self.stop):
+            self._loop(frame_time)
+
+    def _loop(self, frame_time: float) -> None:
         try:
             while not self._stopping and not self.referee.finished:
                 select.select(self._sockets(), [], [], frame_time)
@@ -343,15 +349,14 @@ class TeamClient:
                     self._stop_robots()
             self._stop_robots()
         finally:
-            for s, handler in previous.items():
-                signal.signal(s, handler)
             if self._writer is not None:
                 self._writer.close()
             if self._recorder is not None:
                 self._recorder.close()
             self.close()
 
-    def _signal(self, signum: int, frame: FrameType | None) -> None:
+    def stop(self) -> None:
+        """End the loop at its next turn (its robots stopped, its files closed)."""
         self._stopping = True
 
     def _sockets(self) -> list[socket.socket]:
@@ -375,9 +380,7 @@ class TeamClient:
     def summary(self, wall: float) -> str:
         o, c = self.options, self.counters
         ours, theirs = o.color, other_team(o.color)
-        lines = [f"bdi team: {o.team} as {o.color} ({o.league}), "
-                 f"vision {o.vision}, referee {o.referee or 'none'}, "
-                 f"commands {o.commands[0]}://{o.commands[1]}",
+        lines = [f"bdi team: {o.team} as {o.color} ({o.league}), {o.endpoints}",
                  f"Score (the referee's): {ours} {self.score[ours]} - {self.score[theirs]} "
                  f"{theirs}",
                  f"Ran {wall:.1f} s: {c.frames} vision frames deliberated, "
