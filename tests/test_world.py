@@ -77,6 +77,32 @@ def test_wheel_speeds_are_bounded_keeping_the_curve() -> None:
     assert (right - left) / robot.wheel_base / ((left + right) / 2) == pytest.approx(1 / 0.3)
 
 
+PUSHES = [
+    # (what the pushed robot does, where the pusher is after 1.5 s, where the pushed one is)
+    ("holds still: the pusher stalls against it", STOP, (-0.46, -0.42), (-0.25, -0.21)),
+    ("pushes back: neither moves", forward(0.6), (-0.56, -0.55), (-0.35, -0.34)),
+    ("drives away: the pusher follows", backward(0.6), (0.1, 0.3), (0.3, 0.6)),
+]
+
+
+@pytest.mark.parametrize(("name", "pushed", "pusher_x", "pushed_x"), PUSHES,
+                         ids=[p[0] for p in PUSHES])
+def test_a_robot_at_full_drive_pushes_another_as_motors_do(name, pushed, pusher_x,
+                                                           pushed_x) -> None:
+    """The motors' force falls with their speed: a robot driving at full speed into one that
+    holds its ground (all of its grip) stops instead of carrying it along."""
+    sim = Simulation(ALONE, seed=0)
+    sim.world.place_robot(BLUE, 0, -0.6, 0.0, 0.0)
+    sim.world.place_robot(YELLOW, 0, -0.3, 0.0, math.pi)  # facing the pusher, 15 cm apart
+    for _ in range(round(1.5 * CLEAN.vision.fps)):
+        sim.send(BLUE, 0, forward(0.6))
+        sim.send(YELLOW, 0, pushed)
+        sim.step_frame()
+    blue, yellow = (sim.world.robots[(team, 0)].state().pose for team in (BLUE, YELLOW))
+    assert pusher_x[0] < blue.x < pusher_x[1], blue
+    assert pushed_x[0] < yellow.x < pushed_x[1], yellow
+
+
 def test_ball_rolls_and_slows_down() -> None:
     sim = Simulation(CLEAN, seed=0)
     sim.world.place_ball(0.0, 0.5, 1.0, 0.0)

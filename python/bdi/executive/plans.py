@@ -315,12 +315,13 @@ class Guard(Plan):
     Side on, it moves at once, without turning, and what it pushes goes along the line, not
     over it: turning on the spot sweeps its corners (0.129 m from its centre) over a line it
     stands 0.11 m in front of, and a ball there with them. So it turns only to come back to
-    the rail. A ball that comes at the goal from in front it turns to face while the ball is
-    still too far to be swept. A ball near it and inside its penalty area's depth is its own
-    (it never follows one out): level with it or behind it, it leaves it alone, standing
-    still; within its corners' reach it never turns, driving straight on only when the ball is
-    ahead and it faces the field; farther, a loose ball or one it faces it pushes out, from
-    where it stands through the ball. It runs until something else is chosen."""
+    the rail, and it meets a ball that comes at the goal side on, still moving along the
+    rail (a keeper that turned to face such a ball stood still, offered its corners and was
+    beaten at its side). A ball near it and inside its penalty area's depth is its own (it
+    never follows one out): level with it or behind it, it leaves it alone, standing still;
+    within its corners' reach it never turns, driving straight on only when the ball is ahead
+    and it faces the field; farther, a loose ball or one it faces it pushes out, from where it
+    stands through the ball. It runs until something else is chosen."""
 
     timeout = float("inf")
     RAIL = 0.11  # m from the goal line to the keeper's centre
@@ -329,7 +330,6 @@ class Guard(Plan):
     CHARGE = 0.15  # m: how far through the ball the keeper charges it
     LOOSE = 0.25  # m/s: a ball slower than this is loose, for the keeper to charge
     FACING = 0.6  # rad: a ball within this of the keeper's heading is one it can push out
-    FACE_AT = 0.55  # m: a ball coming from in front nearer than this, the keeper faces
     SPEED = 0.5  # m/s along the rail
     STEER = 0.3  # rad: the most the keeper steers off the rail's direction to correct x
     SWEEP = 0.16  # m: a ball nearer its centre than this its corners sweep when it turns
@@ -368,15 +368,6 @@ class Guard(Plan):
                 action, _ = drive_to(me, ball.point + unit(toward) * self.CHARGE, CRUISE,
                                      tolerance=0.02)
                 return action, Status.RUNNING
-        if ball is not None and toward is not None and toward.length < self.FACE_AT and \
-                ball.point.x > me.point.x + self.NEAR / 2 and ball.velocity.x < 0:
-            # the ball comes at the goal from in front: face it while it is still too far to
-            # be swept, so as to push it out (side on, an opponent behind it pushes the
-            # keeper into the goal)
-            bearing = toward.angle
-            if abs(wrap_angle(bearing - me.theta)) > self.FACING / 2:
-                return turn_toward(me, bearing), Status.RUNNING
-            return STOP, Status.RUNNING
         # the rail's direction nearer the robot's heading: +y or -y
         heading = math.pi / 2 if math.sin(me.theta) >= 0 else -math.pi / 2
         off = abs(me.point.x - rail)
