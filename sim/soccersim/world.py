@@ -50,7 +50,6 @@ _set_angular_velocity: Callable[[pymunk.Body, float], None] = _BODY.angular_velo
 _velocity: Callable[[pymunk.Body], pymunk.Vec2d] = _BODY.velocity.fget
 _CONSTRAINT: Any = pymunk.Constraint
 _set_max_force: Callable[[pymunk.Constraint, float], None] = _CONSTRAINT.max_force.fset
-_impulse: Callable[[pymunk.Constraint], float] = _CONSTRAINT.impulse.fget
 
 
 @dataclass(frozen=True)
@@ -146,41 +145,34 @@ class Robot:
 
     def update(self, dt: float) -> None:
         """Wheels move toward their targets within the acceleration limit; the floor body
-        then moves as the wheels would carry the robot, and the wheels' grip is shared
-        between pushing and turning."""
-        cfg = self.config
+        then moves as the wheels would carry the robot, pushing with what its motors give
+        at its speed."""
         tl, tr = self.target
         left, right = self.left, self.right
+        if left == tl == right == tr == 0.0 and self._floor_still:
+            return  # stopped, the floor body at rest and the grip whole: nothing changes
+        cfg = self.config
+        step = cfg.max_wheel_acceleration * dt
+        left += max(-step, min(step, tl - left))
+        right += max(-step, min(step, tr - right))
+        self.left, self.right = left, right
+        speed = (left + right) * 0.5
         angle = _angle(self.body)
         c, s = math.cos(angle), math.sin(angle)
-        if not (left == tl == right == tr == 0.0 and self._floor_still):
-            step = cfg.max_wheel_acceleration * dt
-            left += max(-step, min(step, tl - left))
-            right += max(-step, min(step, tr - right))
-            self.left, self.right = left, right
-            _set_velocity(self.floor, ((left + right) * 0.5 * c, (left + right) * 0.5 * s))
-            _set_angular_velocity(self.floor, (right - left) / cfg.wheel_base)
-            self._floor_still = left == right == 0.0
-        self._share_grip(dt, (left + right) * 0.5, c, s)
+        _set_velocity(self.floor, (speed * c, speed * s))
+        _set_angular_velocity(self.floor, (right - left) / cfg.wheel_base)
+        self._floor_still = left == right == 0.0
+        self._motor_grip(speed, c, s)
 
-    def _share_grip(self, dt: float, speed: float, c: float, s: float) -> None:
-        """Two wheels have one grip: what pushes the robot along and what turns it are drawn
-        from it together (a force F and a torque T with |F| / drive_force + |T| / turn_torque
-        at most 1; turn_torque is the grip at the wheels' lever, drive_force x wheel_base /
-        2). When the last step used more than the whole grip, each gets its share of it for
-        the next. And the motors' force falls with their speed: driving along at v (no faster
-        than the wheels), they push with (1 - v / no_load_speed) of their share; held still,
-        braking or pushed backwards, they resist with all of it."""
+    def _motor_grip(self, speed: float, c: float, s: float) -> None:
+        """The motors' force falls with their speed: driving along at v (no faster than the
+        wheels), they push with (1 - v / no_load_speed) of the grip; held still, braking or
+        pushed backwards, they resist with all of it."""
         cfg = self.config
-        pushed = _impulse(self.grip) / (cfg.drive_force * dt)
-        turned = _impulse(self.turn) / (cfg.turn_torque * dt)
-        used = pushed + turned
-        push_share, turn_share = (pushed / used, turned / used) if used > 1.0 else (1.0, 1.0)
         v = _velocity(self.body)
         along = (v.x * c + v.y * s) * (1.0 if speed > 0 else -1.0 if speed < 0 else 0.0)
-        motor = 1.0 - along / cfg.no_load_speed if 0.0 < along <= abs(speed) else 1.0
-        _set_max_force(self.grip, cfg.drive_force * min(motor, push_share))
-        _set_max_force(self.turn, cfg.turn_torque * turn_share)
+        _set_max_force(self.grip, cfg.drive_force * (1.0 - along / cfg.no_load_speed)
+                       if 0.0 < along <= abs(speed) else cfg.drive_force)
 
     def place(self, x: float, y: float, theta: float) -> None:
         """Put the robot somewhere, at rest, wheels stopped."""
