@@ -56,13 +56,44 @@ cycle(Agent, Percept, Running, result(JD, AI, Reactions, Selected, Violations), 
     % Step 6 (send the plan, set it as the running plan) is the caller's: the running plan
     % of the next cycle comes back as its Running argument.
 
-%   Step 1: the perceived elements phi replace those of the last cycle (Def. 1).
+%   Step 1: the perceived elements phi replace those of the last cycle (Def. 1). An agent
+%   loaded in the incremental mode (load/3) takes the percept as a delta instead.
+update_percept(Agent, Percept, Running) :-
+    agent_tabling(Agent, incremental), !,
+    update_percept_delta(Agent, Percept, Running).
 update_percept(Agent, Percept, Running) :-
     forall(Agent:'#sensed'(F, N), ( functor(Atom, F, N), retractall(Agent:Atom) )),
     retractall(Agent:'#running'(_)),
     forall(member(Atom, Percept), assertz(Agent:Atom)),
     (   Running = some(Plan) -> assertz(Agent:'#running'(Plan)) ; true ),
-    abolish_all_tables.                               % tabled beliefs depend on phi
+    abolish_tables(Agent).                            % tabled beliefs depend on phi
+
+%   The tabled anchor of the benchmarks abolishes its own tables only, so that it leaves the
+%   incremental tables of an agent loaded beside it alone.
+abolish_tables(Agent) :- agent_tabling(Agent, tabled), !, abolish_module_tables(Agent).
+abolish_tables(_) :- abolish_all_tables.
+
+%   The same step for the incremental anchor of the benchmarks: only the atoms that left
+%   phi are retracted and only the new ones asserted, the running plan only when it changed,
+%   and no table is abolished (incremental tabling invalidates the tables that depend on a
+%   changed incremental dynamic predicate). The last percept asserted is kept, sorted, in
+%   asserted_percept/2.
+:- dynamic agent_tabling/2, asserted_percept/2.
+
+update_percept_delta(Agent, Percept, Running) :-
+    sort(Percept, New),
+    (   retract(asserted_percept(Agent, Old)) -> true ; Old = [] ),
+    ord_subtract(Old, New, Gone),
+    ord_subtract(New, Old, Came),
+    forall(member(Atom, Gone), retract(Agent:Atom)),
+    forall(member(Atom, Came), assertz(Agent:Atom)),
+    assertz(asserted_percept(Agent, New)),
+    (   Agent:'#running'(Plan0) -> Was = some(Plan0) ; Was = none ),
+    (   Was == Running
+    ->  true
+    ;   retractall(Agent:'#running'(_)),
+        (   Running = some(Plan) -> assertz(Agent:'#running'(Plan)) ; true )
+    ).
 
 %   A percept is admissible iff the body of no admissible-perception constraint holds with
 %   its actual beliefs; Violations lists each constraint and bindings that hold (none: the
@@ -304,7 +335,13 @@ serve :-
     ).
 
 handle(load(Agent, File)) :-
+    handle(load(Agent, File, reference)).
+handle(load(Agent, File, Tabling)) :-
+    % Tabling: reference, tabled or incremental, as the translation was made
     load_files(Agent:File, [silent(true)]),
+    retractall(agent_tabling(Agent, _)),
+    retractall(asserted_percept(Agent, _)),
+    assertz(agent_tabling(Agent, Tabling)),
     answer(write(ok)).
 handle(cycle(Agent, Percept, Running)) :-
     cycle(Agent, Percept, Running, Result, Micros),

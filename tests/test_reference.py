@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import itertools
 import json
+import random
 import re
 from collections.abc import Iterator
 from pathlib import Path
@@ -11,12 +12,15 @@ from pathlib import Path
 import clingo
 import pytest
 
-from bdi.compiler import compile_agent
+from bdi import paths
+from bdi.compiler import CompiledAgent, compile_agent
 from bdi.engine import Deliberator
 from bdi.paths import REFERENCE_PL
 from bdi.tools.percepts import read_percept
 from bdi.tools.reference.compare import Comparator, compare_generated
 from bdi.tools.reference.process import PrologProcess
+from bdi.tools.reference.translate import TABLINGS, Tabling, translate
+from bdi.tools.space import PerceptSpace
 from conftest import EXAMPLE1, PAPER, atoms
 
 
@@ -276,3 +280,105 @@ def test_percept_files_are_one_sequence_the_running_plan_carried(bdi, write) -> 
         forgetful.step(atoms("u."))
         forgetful.step(atoms("v."))
         assert {d.cycle for d in forgetful.result.disagreements} == {2}
+
+
+# --------------------------------------------------------------------------- the anchors
+
+TOGGLED = """
+obj(a;b).
+#external losing.
+#external near(X) : obj(X).
+pressed :- losing.
+pressed :- near(a), near(b).
+worry(X) :- near(X), pressed.
+calm :- not pressed.
+desire(hurry, 5) :- pressed.
+desire(rest, 1) :- calm.
+intention(hurry, go(X)) :- worry(X).
+intention(hurry, wait) :- running(go(a)).
+intention(rest, sit).
+reaction(flee) :- pressed, running(sit).
+"""
+
+
+def _varying_cycles(agent: CompiledAgent, count: int, seed: int) -> list[
+        tuple[list[clingo.Symbol], clingo.Symbol | None]]:
+    """Sampled percepts whose 0-arity sensed atoms go on for two cycles and off for two, one
+    percept in five repeated (an empty delta), the running plan changing one cycle in three."""
+    deliberator = Deliberator(agent)
+    flags = [a for a in deliberator.sensed if not a.arguments]
+    space = PerceptSpace(agent.program, seed, admissible=False)
+    rng = random.Random(seed)
+    plans = [None, *deliberator.plans]
+    cycles: list[tuple[list[clingo.Symbol], clingo.Symbol | None]] = []
+    percept: list[clingo.Symbol] = []
+    running: clingo.Symbol | None = None
+    for i in range(count):
+        if not cycles or rng.random() >= 0.2:
+            drawn = {a for a in space.sample() or [] if a.arguments}
+            percept = sorted(drawn | ({*flags} if (i // 2) % 2 == 0 else set()))
+        if rng.random() < 1 / 3:
+            running = rng.choice(plans)
+        cycles.append((percept, running))
+    return cycles
+
+
+@pytest.mark.parametrize("source", [PAPER, "asp/teams/paper/roles/1-striker.lp", "TOGGLED"])
+def test_the_tabled_anchors_give_the_references_cycles(write, source: str) -> None:
+    """The benchmarks' anchors (every derived belief tabled; tabled incrementally with the
+    percept as a delta) answer every cycle as the reference does, beliefs included, over
+    varying percepts with 0-arity sensed atoms turning on and off and the running plan
+    changing. Each mode has a process of its own: the reference's abolish_all_tables would
+    otherwise clear the incremental tables every cycle and hide what they miss (as
+    SWI-Prolog 9.0.4's incremental tabling misses changes of 0-arity dynamic predicates)."""
+    path = write(TOGGLED) if source == "TOGGLED" else str(paths.ROOT / source)
+    agent = compile_agent([path])
+    cycles = _varying_cycles(agent, 60, seed=11)
+    assert any(not a.arguments for p, _ in cycles for a in p)
+    processes = [PrologProcess() for _ in TABLINGS]
+    try:
+        loaded = [process.load(agent, t) for process, t in zip(processes, TABLINGS, strict=True)]
+        reference, *anchors = loaded
+        for n, (percept, running) in enumerate(cycles):
+            expected = reference.deliberate(percept, running)
+            beliefs = reference.beliefs(percept, running)
+            for anchor in anchors:
+                assert anchor.deliberate(percept, running) == expected, (anchor.tabling, n)
+                assert anchor.beliefs(percept, running) == beliefs, (anchor.tabling, n)
+        # and as the benchmarks time them: one request, every cycle in a row
+        assert all(len(a.timed_cycles(cycles)) == len(cycles) for a in loaded)
+    finally:
+        for process in processes:
+            process.close()
+
+
+def test_the_anchors_translate_the_same_clauses() -> None:
+    """The modes differ in their directives only (and, incrementally, in the stored form of
+    0-arity sensed atoms): the reference's translation is today's."""
+    agent = compile_agent([PAPER])
+    reference, tabled, incremental = (translate(agent, t) for t in TABLINGS)
+    assert translate(agent) == reference
+    assert ":- table '@offensiveZone'/2." in tabled
+    assert ":- table '@offensiveZone'/2 as incremental." in incremental
+    assert ":- dynamic '@pos'/3 as incremental." in incremental
+    assert ":- dynamic '#running'/1 as incremental." in incremental
+    assert "'@losing/0'('#on')" in incremental and "'@losing/0'" not in tabled
+
+    def clauses(text: str) -> list[str]:
+        return [line for line in text.splitlines() if not line.startswith((":-", "%"))]
+    assert clauses(tabled) == clauses(reference)
+    assert [c.replace("'@losing/0'('#on')", "'@losing'") for c in clauses(incremental)
+            if c != "'@losing' :- '@losing/0'('#on')."] == [
+        c.replace("'#sensed'('@losing', 0)", "'#sensed'('@losing/0', 1)")
+        for c in clauses(reference)]
+
+
+@pytest.mark.parametrize("tabling", ["tabled", "incremental"])
+def test_generated_programs_agree_with_the_anchors(tmp_path: Path, tabling: Tabling) -> None:
+    """Random agents (aggregates, recursion, negation, arithmetic) against the ASP engine, with
+    an anchor in the reference's place; the agents of one process all of one mode."""
+    with PrologProcess() as process:
+        result = compare_generated(process, programs=12, cycles=12, seed=2000, folder=tmp_path,
+                                   tabling=tabling)
+    assert result.cycles == 144
+    assert result.disagreements == []

@@ -42,6 +42,7 @@ from ...progress import over
 from ..generate import generate_agent
 from ..space import PerceptSpace
 from .process import PrologProcess, ReferenceAgent
+from .translate import Tabling
 
 Symbol = clingo.Symbol
 Percept = list[Symbol]
@@ -186,7 +187,7 @@ class Comparator:
 
     def __init__(self, agent: CompiledAgent, process: PrologProcess, beliefs: bool = True,
                  selection: Sequence[Selection] = tuple(Selection), compiled: bool = True,
-                 ) -> None:
+                 tabling: Tabling = "reference") -> None:
         self.agent = agent
         self.beliefs = beliefs
         self.engines: list[Engine] = []
@@ -195,7 +196,7 @@ class Comparator:
             self.engines.append(MultiShot(variant))
             if compiled:
                 self.engines.append(CompiledProgram(variant))
-        self.reference = Reference(process.load(agent))
+        self.reference = Reference(process.load(agent, tabling))
         self.result = Comparison()
         self.next_running: Symbol | None = None
 
@@ -279,13 +280,15 @@ class Comparator:
 def compare_generated(process: PrologProcess, programs: int, cycles: int, seed: int,
                       folder: Path, beliefs: bool = True,
                       selection: Sequence[Selection] = tuple(Selection),
-                      progress: bool = False) -> Comparison:
-    """The comparison over ``programs`` random agents (seeds seed, seed+1, ...)."""
+                      progress: bool = False, tabling: Tabling = "reference") -> Comparison:
+    """The comparison over ``programs`` random agents (seeds seed, seed+1, ...); ``tabling``
+    compares one of the benchmarks' anchors instead of the reference."""
     total = Comparison(programs=programs)
     for k in over(range(programs), "generated agents", quiet=not progress):
         path = folder / f"generated-{seed + k}.lp"
         path.write_text(generate_agent(seed + k))
-        comparator = Comparator(compile_agent([str(path)]), process, beliefs, selection)
+        comparator = Comparator(compile_agent([str(path)]), process, beliefs, selection,
+                                tabling=tabling)
         result = comparator.sampled(cycles, seed + k)
         for d in result.disagreements:
             total.disagreements.append(replace(d, cycle=total.cycles + d.cycle))

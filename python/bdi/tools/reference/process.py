@@ -29,7 +29,7 @@ from ...engine import Applicable, Deliberation, Justified, Reaction, Selected, V
 from ...errors import BdiError
 from ...language.sources import regular_file
 from ...language.syntax import INTERNAL_PREFIX, RUNNING
-from .translate import predicate, quote, symbol_atom, symbol_term, translate
+from .translate import Tabling, predicate, quote, sensed_atom, symbol_term, translate
 
 REFERENCE_PL = paths.REFERENCE_PL
 _ANSWER = "@@ "
@@ -132,14 +132,19 @@ class PrologProcess:
         tail = "\n".join(self._stderr[-10:])
         return f"the Prolog reference stopped (exit {self._process.returncode}): {tail}"
 
-    def load(self, agent: CompiledAgent) -> ReferenceAgent:
-        """Translate an agent and load it into a module of its own."""
+    def load(self, agent: CompiledAgent, tabling: Tabling = "reference") -> ReferenceAgent:
+        """Translate an agent and load it into a module of its own; ``tabling`` other than
+        ``reference`` loads one of the benchmarks' anchors (in ``incremental`` its cycles
+        apply each percept as a delta against the last)."""
         self._agents += 1
         module = f"agent{self._agents}"
         path = Path(self._folder.name) / f"{module}.pl"
-        path.write_text(translate(agent))
-        self.request(f"load({module}, {quote(str(path))}).")
-        return ReferenceAgent(self, module, agent)
+        path.write_text(translate(agent, tabling))
+        if tabling == "reference":  # load/2: what any reference.pl answers
+            self.request(f"load({module}, {quote(str(path))}).")
+        else:
+            self.request(f"load({module}, {quote(str(path))}, {tabling}).")
+        return ReferenceAgent(self, module, agent, tabling)
 
     def kill(self) -> None:
         """Stop the process at once (a request waiting for it then raises PrologError)."""
@@ -171,8 +176,8 @@ def _running_term(running: clingo.Symbol | None) -> str:
     return "none" if running is None else f"some({symbol_term(running)})"
 
 
-def _percept_term(percept: Iterable[clingo.Symbol]) -> str:
-    return "[" + ",".join(symbol_atom(a) for a in percept) + "]"
+def _percept_term(percept: Iterable[clingo.Symbol], tabling: Tabling) -> str:
+    return "[" + ",".join(sensed_atom(a, tabling) for a in percept) + "]"
 
 
 @dataclass
@@ -182,13 +187,15 @@ class ReferenceAgent:
     process: PrologProcess
     module: str
     agent: CompiledAgent
+    tabling: Tabling = "reference"
     last_micros: int = 0
 
     def deliberate(self, percept: Iterable[clingo.Symbol],
                    running: clingo.Symbol | None) -> Deliberation:
         """Steps 1 to 5 of one cycle, as the reference computes them."""
         answer = self.process.request(
-            f"cycle({self.module}, {_percept_term(percept)}, {_running_term(running)}).")
+            f"cycle({self.module}, {_percept_term(percept, self.tabling)}, "
+            f"{_running_term(running)}).")
         result = clingo.parse_term(answer)
         jd, ai, reactions, selected, violated, micros = result.arguments
         self.last_micros = micros.number
@@ -226,7 +233,8 @@ class ReferenceAgent:
     def timed_cycles(self, cycles: Sequence[tuple[Sequence[clingo.Symbol],
                                                   clingo.Symbol | None]]) -> list[int]:
         """Microseconds per cycle measured inside Prolog (no pipe in the figure)."""
-        items = ",".join(f"c({_percept_term(p)},{_running_term(r)})" for p, r in cycles)
+        items = ",".join(f"c({_percept_term(p, self.tabling)},{_running_term(r)})"
+                         for p, r in cycles)
         answer = self.process.request(f"repeat_cycles({self.module}, [{items}]).")
         return [a.number for a in clingo.parse_term(answer).arguments[0].arguments]
 

@@ -10,6 +10,9 @@ The translation keeps the meaning of a stratified, safe rule base:
   comparison and aggregate is called only once its variables are bound (``not`` becomes ``\\+``
   on a ground goal);
 * predicates on a positive cycle are tabled (``:- table``), so left recursion terminates;
+  two other modes of the same translation are the benchmarks' fair anchors: ``tabled`` tables
+  every derived belief predicate, ``incremental`` tables them incrementally, with the sensed
+  predicates and ``'#running'/1`` incremental dynamic (the percept then goes in as a delta);
 * arithmetic goes through ``'#eval'/2`` and comparisons through ``'#cmp'/3``, which follow
   clingo's integer semantics and term order.
 
@@ -21,6 +24,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from typing import Literal
 
 import clingo
 from clingo import ast
@@ -40,6 +44,17 @@ from ...language.syntax import (
 )
 
 BELIEF_PREFIX = "@"
+
+#: How the translation tables: ``reference`` (only predicates on a positive cycle, the
+#: differential comparison's), ``tabled`` (every derived belief predicate) or ``incremental``
+#: (those incrementally, the sensed ones incremental dynamic, for percept deltas).
+Tabling = Literal["reference", "tabled", "incremental"]
+TABLINGS: tuple[Tabling, ...] = ("reference", "tabled", "incremental")
+
+#: The argument a 0-arity sensed atom is stored with in the incremental mode: SWI-Prolog
+#: 9.0.4's incremental tabling misses changes of 0-arity dynamic predicates, so sensed ``p``
+#: is stored (and called) as ``'@p/0'('#on')``, whose functor no user predicate can have.
+UNIT = "'#on'"
 
 
 def quote(name: str) -> str:
@@ -76,6 +91,18 @@ def symbol_atom(sym: clingo.Symbol) -> str:
     return f"{predicate(sym.name)}({','.join(args)})" if args else predicate(sym.name)
 
 
+def wrapped(name: str) -> str:
+    """The stored form of a 0-arity sensed atom in the incremental mode (see UNIT)."""
+    return f"{quote(BELIEF_PREFIX + name + '/0')}({UNIT})"
+
+
+def sensed_atom(sym: clingo.Symbol, tabling: Tabling = "reference") -> str:
+    """A sensed atom as the translation in mode ``tabling`` stores it."""
+    if tabling == "incremental" and not sym.arguments:
+        return wrapped(sym.name)
+    return symbol_atom(sym)
+
+
 _BINARY = {
     ast.BinaryOperator.Plus: "#add", ast.BinaryOperator.Minus: "#sub",
     ast.BinaryOperator.Multiplication: "#mul", ast.BinaryOperator.Division: "#div",
@@ -108,6 +135,7 @@ class _Rule:
     """Per-rule state: the names of Prolog variables and of fresh ones."""
 
     constants: dict[str, ast.AST]
+    wrapped: frozenset[str] = frozenset()  # 0-arity sensed predicates called wrapped
     names: dict[str, str] = field(default_factory=dict)
     fresh: int = 0
 
@@ -196,6 +224,8 @@ class _Rule:
             texts.append(text)
             evals.extend(goals)
             (needs if goals else binds).update(variables_in(arg))
+        if not texts and name in self.wrapped:
+            return wrapped(name), evals, needs, binds
         goal = f"{head}({','.join(texts)})" if texts else head
         return goal, evals, needs, binds
 
@@ -395,10 +425,12 @@ def _clause(head: str, goals: Sequence[str]) -> str:
 
 def _translate_rule(rule_node: ast.AST, head_name: str, args: Sequence[ast.AST],
                     constants: dict[str, ast.AST], before: Sequence[str] = (),
-                    after: Sequence[str] = (), extra: Sequence[ast.AST] = ()) -> str:
+                    after: Sequence[str] = (), extra: Sequence[ast.AST] = (),
+                    wrap: frozenset[str] = frozenset()) -> str:
     """One clause: the body ordered, then the head's arguments evaluated. ``before`` and
-    ``after`` are fixed head arguments around the translated ones (rule index, importance)."""
-    rule = _Rule(constants)
+    ``after`` are fixed head arguments around the translated ones (rule index, importance);
+    ``wrap`` names the 0-arity sensed predicates called in their stored form."""
+    rule = _Rule(constants, wrap)
     body = [*rule_node.body, *extra]
     goals, _ = _Body(rule).order(body, set(), location_of(rule_node))
     texts = list(before)
@@ -425,8 +457,9 @@ def _strict_facts(program: AgentProgram) -> list[str]:
     return sorted(f"{symbol_atom(a.symbol)}." for a in control.symbolic_atoms if a.is_fact)
 
 
-def translate(agent: CompiledAgent) -> str:
-    """The Prolog program of an agent, to load into a module beside specs/reference.pl."""
+def translate(agent: CompiledAgent, tabling: Tabling = "reference") -> str:
+    """The Prolog program of an agent, to load into a module beside specs/reference.pl.
+    ``tabling`` chooses the mode (Tabling); the clauses are the same in every mode."""
     program = agent.program
     graph = DependencyGraph(program)
     errors = graph.negative_cycles()
@@ -436,7 +469,11 @@ def translate(agent: CompiledAgent) -> str:
                  if d.ast_type == ast.ASTType.Definition}
     out: list[str] = [f"% Translated from {' '.join(program.files)} by python/bdi/prolog.py"]
     defined: set[Signature] = {h for rule in program.beliefs for h in rule.heads}
+    derived: set[Signature] = {h for rule in program.beliefs if not rule.strict
+                               for h in rule.heads}
     sensed = program.sensed_signatures
+    incremental = tabling == "incremental"
+    wrap = frozenset(n for n, a in sensed if a == 0) if incremental else frozenset()
     used: set[Signature] = set()
     for node in ([r.node for r in program.beliefs] + [d.node for d in program.desires]
                  + [i.node for i in program.intentions]):
@@ -446,17 +483,32 @@ def translate(agent: CompiledAgent) -> str:
                      "'#reaction_rule'/2", "'#violated'/2"]
     out.append(":- import(reference:'#cmp'/3), import(reference:'#eval'/2), "
                "import(reference:'#interval'/3), import(reference:'#aggregate'/3).")
+    if incremental:
+        fixed_dynamic.remove("'#running'/1")
+        out.append(":- dynamic '#running'/1 as incremental.")
     out.append(f":- dynamic {', '.join(fixed_dynamic)}.")
     for name, arity in dynamic:
-        out.append(f":- dynamic {predicate(name)}/{arity}.")
+        if not incremental:
+            out.append(f":- dynamic {predicate(name)}/{arity}.")
+        elif arity == 0 and name in wrap:
+            out.append(f":- dynamic {quote(BELIEF_PREFIX + name + '/0')}/1 as incremental.")
+        else:
+            out.append(f":- dynamic {predicate(name)}/{arity} as incremental.")
     for name, arity in sorted(defined):
         out.append(f":- discontiguous {predicate(name)}/{arity}.")
     out.append(":- discontiguous '#desire_rule'/3, '#intention_rule'/3, '#reaction_rule'/2, "
                "'#violated'/2.")
-    for name, arity in sorted(graph.recursive()):
-        out.append(f":- table {predicate(name)}/{arity}.")
+    tabled = graph.recursive() if tabling == "reference" else graph.recursive() | derived
+    for name, arity in sorted(tabled):
+        mode = " as incremental" if incremental else ""
+        out.append(f":- table {predicate(name)}/{arity}{mode}.")
+    for name in sorted(wrap):  # the belief as Def. 2 names it, for the beliefs request
+        out.append(f"{predicate(name)} :- {wrapped(name)}.")
     for name, arity in sorted(sensed):
-        out.append(f"'#sensed'({predicate(name)}, {arity}).")
+        if arity == 0 and name in wrap:
+            out.append(f"'#sensed'({quote(BELIEF_PREFIX + name + '/0')}, 1).")
+        else:
+            out.append(f"'#sensed'({predicate(name)}, {arity}).")
     out.append("% strict information (pi)")
     out.extend(_strict_facts(program))
     out.append("% inference rules (delta)")
@@ -468,23 +520,24 @@ def translate(agent: CompiledAgent) -> str:
         if len(sigs) != 1:
             raise _unsupported(rule.node, "a pool in a rule head")
         args = head.arguments if head.ast_type == ast.ASTType.Function else []
-        out.append(_translate_rule(rule.node, predicate(sigs[0][0]), args, constants))
+        out.append(_translate_rule(rule.node, predicate(sigs[0][0]), args, constants,
+                                   wrap=wrap))
     out.append("% admissible-perception constraints")
     for c in program.constraints:
         loc = c.node.location
         bindings = ast.Function(loc, "", [ast.Variable(loc, name)
                                           for name in global_variables(c.node.body)], 0)
         out.append(_translate_rule(c.node, "'#violated'", [bindings], constants,
-                                   before=[str(c.index)]))
+                                   before=[str(c.index)], wrap=wrap))
     out.append("% desire rules (Def. 3)")
     for d in program.desires:
         out.append(_translate_rule(d.node, "'#desire_rule'", [d.desire], constants,
-                                   before=[str(d.index)], after=[str(d.importance)]))
+                                   before=[str(d.index)], after=[str(d.importance)], wrap=wrap))
     out.append("% intention rules (Def. 5) and reactive rules")
     for r in program.intentions:
         if r.goal is None:
             out.append(_translate_rule(r.node, "'#reaction_rule'", [r.plan], constants,
-                                       before=[str(r.index)]))
+                                       before=[str(r.index)], wrap=wrap))
             continue
         extra = []
         if variables_in(r.goal):  # bound by the justified desires, as _desire(K) in ASP
@@ -492,6 +545,6 @@ def translate(agent: CompiledAgent) -> str:
             extra.append(ast.Literal(loc, ast.Sign.NoSign, ast.SymbolicAtom(
                 ast.Function(loc, "#desired", [r.goal], 0))))
         out.append(_translate_rule(r.node, "'#intention_rule'", [r.goal, r.plan], constants,
-                                   before=[str(r.index)], extra=extra))
+                                   before=[str(r.index)], extra=extra, wrap=wrap))
     out.append("'#desired'(D) :- '#desire_rule'(_, D, _).")
     return "\n".join(out) + "\n"
