@@ -6,7 +6,9 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from bdi.bench.suite import VARIANTS, BenchConfig, run, table
+import pytest
+
+from bdi.bench.suite import VARIANTS, BenchConfig, anchor_goals, run, table
 
 
 def test_a_tiny_benchmark_run(tmp_path: Path) -> None:
@@ -24,6 +26,9 @@ def test_a_tiny_benchmark_run(tmp_path: Path) -> None:
         assert entry["ratio_to_multishot"]["fresh-control"]["median"] > 1
     (point,) = results["scaling"]
     assert point["size"] == 10 and point["ground_s"] > 0 and isinstance(point["prolog"], dict)
+    for anchor in ("prolog_tabled", "prolog_incremental"):
+        assert point[anchor]["cycles"] == 10 and point[anchor]["inside"]["p99_ms"] > 0
+    assert 1 < point["distinct_percepts"] <= 10
     assert results["stability"]["late"]["cycle"] == 2000
     assert results["speed"]["match_every_frame"] > 0 and results["speed"]["ssl_b_match"] > 0
     tournament = results["tournament"]
@@ -34,3 +39,23 @@ def test_a_tiny_benchmark_run(tmp_path: Path) -> None:
     text = table(results)
     assert "paper/1-striker" in text and "Goals" in text and "Tournament throughput" in text
     json.dumps(results)  # what make bench writes
+
+
+@pytest.mark.parametrize(("tabled", "incremental", "met"), [
+    (10.0, 5.0, [True, True]), (5.0, 5.0, [False, True]), (20.0, 3.0, [True, False])])
+def test_the_anchor_goals_at_1000_rules(tabled: float, incremental: float,
+                                        met: list[bool]) -> None:
+    """clingo's p99 at most 0.7x the tabled Prolog's and at most the incremental one's."""
+    def figure(p99: float) -> dict[str, object]:
+        return {"load_s": 1.0, "cycles": 500, "inside": {"median_ms": p99 / 2, "p99_ms": p99}}
+    big = {"size": 1000, "multishot": {"median_ms": 2.0, "p99_ms": 4.0}, "distinct_percepts": 480,
+           "prolog_tabled": figure(tabled), "prolog_incremental": figure(incremental)}
+    found = anchor_goals(big)
+    assert [g["met"] for g in found] == met
+    assert found[0]["goal"] == ("multishot p99 at most 0.7x the tabled Prolog p99 on 1,000 rules "
+                                "(varying percepts)")
+    assert "480 distinct percepts" in found[1]["value"]
+    big["prolog_incremental"] = "no cycle in 100 s"
+    assert anchor_goals(big)[1] == {
+        "goal": "multishot p99 at most 1.0x the incrementally tabled Prolog p99 on 1,000 rules "
+                "(varying percepts)", "value": "4.0 ms; Prolog: no cycle in 100 s", "met": True}

@@ -9,9 +9,13 @@ seeded sequence of (percept, running plan) cycles:
 * **agents**: the paper's agent (sampled admissible percepts) and every shipped team agent
   (the percepts it had in a seeded match), through the multi-shot engine with the default
   selection encoding, the other encoding, a fresh Control grounded every cycle, and the Prolog
-  reference in one persistent ``swipl`` (timed inside Prolog, and round trip from Python);
+  reference in one persistent ``swipl`` (timed inside Prolog, and round trip from Python),
+  beside its two fair anchors from the same translation, timed inside Prolog: every derived
+  belief tabled (``prolog-tabled``), and tabled incrementally with the percept applied as a
+  delta (``prolog-incremental``);
 * **scaling**: synthetic agents of 10 to 10,000 rules, each in a process of its own: grounding
-  time, per-cycle latency, resident memory, and the Prolog reference's;
+  time, per-cycle latency, resident memory, the Prolog reference's and its anchors', on
+  sampled percepts that vary at every size (the number of distinct ones replayed is reported);
 * **stability**: one agent for 100,000 cycles, latency and memory early and late;
 * **speed**: the world alone and a whole 4-against-4 match, in simulated seconds per wall second;
 * **tournament**: matches a minute on Ray with 1 and 2 workers (the Ray instance's start timed
@@ -46,11 +50,16 @@ from ..engine import Deliberator, deliberate_fresh
 from ..latency import Latency, summarize
 from ..progress import over, shown
 from ..tools.reference.process import PrologError, PrologProcess
+from ..tools.reference.translate import Tabling
 from ..tools.space import PerceptSpace
 from .common import latency, synthetic_agent
 
 Symbol = clingo.Symbol
 Cycles = list[tuple[tuple[Symbol, ...], Symbol | None]]
+
+#: The fair anchors beside the reference (same translation, same cycles): every derived
+#: belief tabled, and tabled incrementally with the percept applied as a delta.
+ANCHORS: tuple[Tabling, ...] = ("tabled", "incremental")
 
 
 @dataclass(frozen=True)
@@ -145,6 +154,10 @@ def measure_variants(agent: CompiledAgent, cycles: Cycles, config: BenchConfig,
         row["prolog-inside"] = _figure(summarize([us / 1000.0 for us in inside]))
         row["prolog-roundtrip"] = _figure(latency(
             lambda i: reference.deliberate(*replay[i]), config.cycles, config.warmup))
+        for tabling in ANCHORS:
+            anchor = prolog.load(agent, tabling)
+            inside = anchor.timed_cycles(replay)[config.warmup:]
+            row[f"prolog-{tabling}"] = _figure(summarize([us / 1000.0 for us in inside]))
     return row
 
 
@@ -190,6 +203,28 @@ def _with_budget(seconds: float, prolog: PrologProcess, work: Callable[[], Any])
         timer.cancel()
 
 
+def _prolog_point(agent: CompiledAgent, replay: Cycles, budget: float,
+                  tabling: Tabling = "reference") -> dict[str, Any] | str:
+    """The Prolog reference, or an anchor, on a scaling replay in a process of its own (so
+    that the budget's kill stops it alone): load time and the times inside Prolog after the
+    warm-up, or the one cycle when the first is slow, or what did not finish in budget."""
+    with PrologProcess() as prolog:
+        def run() -> dict[str, Any]:
+            t0 = time.perf_counter()
+            reference = prolog.load(agent, tabling)
+            load_s = time.perf_counter() - t0
+            t0 = time.perf_counter()
+            reference.deliberate(*replay[0])  # one cycle first: is it slow?
+            if time.perf_counter() - t0 > 1.0:  # then that cycle is the figure
+                inside = [reference.last_micros]
+            else:
+                inside = reference.timed_cycles(replay)[20:]
+            return {"load_s": round(load_s, 3), "cycles": len(inside),
+                    "inside": _figure(summarize([us / 1000.0 for us in inside]))}
+        point: dict[str, Any] | None = _with_budget(budget, prolog, run)
+        return point or f"no cycle in {budget:.0f} s"
+
+
 def scaling_point(rules: int, cycles: int, prolog_budget: float, with_prolog: bool,
                   ) -> dict[str, Any]:
     """One synthetic agent, measured in a fresh process (so memory is its own)."""
@@ -218,23 +253,14 @@ def scaling_point(rules: int, cycles: int, prolog_budget: float, with_prolog: bo
             + len(agent.program.intentions) + len(agent.program.constraints),
             "sensed_atoms": len(deliberator.sensed), "plan_instances": len(deliberator.plans),
             "ground_s": round(ground_s, 3), "multishot": _figure(lat),
-            "rss_mib": round(grounded - base, 1), "prolog": None}
+            "rss_mib": round(grounded - base, 1),
+            "distinct_percepts": len({frozenset(p) for p, _ in replay[20:]}),
+            "prolog": None, "prolog_tabled": None, "prolog_incremental": None}
         if with_prolog:
-            with PrologProcess() as prolog:
-                def run() -> dict[str, Any]:
-                    t0 = time.perf_counter()
-                    reference = prolog.load(agent)
-                    load_s = time.perf_counter() - t0
-                    t0 = time.perf_counter()
-                    reference.deliberate(*replay[0])  # one cycle first: is it slow?
-                    if time.perf_counter() - t0 > 1.0:  # then that cycle is the figure
-                        inside = [reference.last_micros]
-                    else:
-                        inside = reference.timed_cycles(replay)[20:]
-                    return {"load_s": round(load_s, 3), "cycles": len(inside),
-                            "inside": _figure(summarize([us / 1000.0 for us in inside]))}
-                point["prolog"] = _with_budget(prolog_budget, prolog, run) or \
-                    f"no cycle in {prolog_budget:.0f} s"
+            point["prolog"] = _prolog_point(agent, replay, prolog_budget)
+            for tabling in ANCHORS:
+                point[f"prolog_{tabling}"] = _prolog_point(agent, replay, prolog_budget,
+                                                           tabling)
         return point
 
 
@@ -347,7 +373,7 @@ def bench_tournament(config: BenchConfig) -> dict[str, Any]:
 
 
 VARIANTS = ("multishot-aggregate", "multishot-optimize", "fresh-control", "prolog-inside",
-            "prolog-roundtrip")
+            "prolog-roundtrip", "prolog-tabled", "prolog-incremental")
 
 
 def table(results: dict[str, Any]) -> str:
@@ -375,21 +401,20 @@ def table(results: dict[str, Any]) -> str:
             f"{t['sum_p99_ms']:.3f} ms summed p99 = {t['share_of_frame_p99']:.1%} of a 30 fps "
             "frame")
     add("")
-    add("Scaling (synthetic agents; one process each)")
-    add(f"{'size':>6} {'rules':>6} {'sensed':>7} {'ground s':>9} {'multishot ms':>16} "
-        f"{'RSS MiB':>8} {'prolog load s':>14} {'prolog ms':>20}")
+    add("Scaling (synthetic agents; one process each; percepts: distinct percepts replayed; "
+        "Prolog timed inside, tabled and incremental are its anchors)")
+    add(f"{'size':>6} {'rules':>6} {'sensed':>7} {'percepts':>8} {'ground s':>9} "
+        f"{'multishot ms':>16} {'RSS MiB':>8} {'prolog load s':>14} {'prolog ms':>20} "
+        f"{'tabled ms':>20} {'incremental ms':>20}")
     for p in results["scaling"]:
         ms = f"{p['multishot']['median_ms']:.3f}/{p['multishot']['p99_ms']:.3f}"
         pro = p["prolog"]
-        if isinstance(pro, dict):
-            pl, pm = f"{pro['load_s']:.3f}", (f"{pro['inside']['median_ms']:.3f}/"
-                                               f"{pro['inside']['p99_ms']:.3f}")
-            if pro["cycles"] < 10:
-                pm = f"{pro['inside']['median_ms']:.0f} ({pro['cycles']} cycle)"
-        else:
-            pl, pm = "-", str(pro or "-")
-        add(f"{p['size']:>6} {p['rules']:>6} {p['sensed_atoms']:>7} {p['ground_s']:>9.3f} "
-            f"{ms:>16} {p['rss_mib']:>8.1f} {pl:>14} {pm:>20}")
+        pl = f"{pro['load_s']:.3f}" if isinstance(pro, dict) else "-"
+        cells = [_prolog_cell(p.get(key)) for key in
+                 ("prolog", "prolog_tabled", "prolog_incremental")]
+        add(f"{p['size']:>6} {p['rules']:>6} {p['sensed_atoms']:>7} "
+            f"{p.get('distinct_percepts', '-'):>8} {p['ground_s']:>9.3f} "
+            f"{ms:>16} {p['rss_mib']:>8.1f} {pl:>14} " + " ".join(f"{c:>20}" for c in cells))
     s = results["stability"]
     add("")
     add(f"Stability (paper agent): after {s['early']['cycle']} cycles {s['early']['median_ms']:.3f}"
@@ -420,6 +445,34 @@ def table(results: dict[str, Any]) -> str:
     return "\n".join(out)
 
 
+def _prolog_cell(pro: dict[str, Any] | str | None) -> str:
+    """A scaling point's Prolog figure: median/p99, the one slow cycle, or why there is none."""
+    if not isinstance(pro, dict):
+        return str(pro or "-")
+    if pro["cycles"] < 10:
+        return f"{pro['inside']['median_ms']:.0f} ({pro['cycles']} cycle)"
+    return f"{pro['inside']['median_ms']:.3f}/{pro['inside']['p99_ms']:.3f}"
+
+
+def anchor_goals(big: dict[str, Any]) -> list[dict[str, Any]]:
+    """The issue's goals against the fair anchors at 1,000 rules on varying percepts: multishot
+    p99 at most 0.7x the tabled Prolog's p99 and at most the incrementally tabled one's."""
+    found = []
+    for key, name, bound in (("prolog_tabled", "tabled", 0.7),
+                             ("prolog_incremental", "incrementally tabled", 1.0)):
+        anchor = big.get(key)
+        goal = (f"multishot p99 at most {bound:.1f}x the {name} Prolog p99 on 1,000 rules "
+                f"(varying percepts)")
+        percepts = f"{big.get('distinct_percepts', '?')} distinct percepts"
+        if isinstance(anchor, dict):
+            r = big["multishot"]["p99_ms"] / anchor["inside"]["p99_ms"]
+            found.append({"goal": goal, "value": f"{r:.2g}x ({percepts})", "met": r <= bound})
+        elif isinstance(anchor, str):  # the anchor did not finish
+            found.append({"goal": goal, "value": f"{big['multishot']['p99_ms']:.1f} ms; "
+                                                 f"Prolog: {anchor}", "met": True})
+    return found
+
+
 def goals(results: dict[str, Any]) -> list[dict[str, Any]]:
     found = []
     teams = {k: v for k, v in results["agents"].items() if not k.startswith("examples/")}
@@ -436,6 +489,8 @@ def goals(results: dict[str, Any]) -> list[dict[str, Any]]:
         found.append({"goal": "multishot p99 at most Prolog p99 on 1,000 rules",
                       "value": f"{big['multishot']['p99_ms']:.1f} ms; Prolog: {big['prolog']}",
                       "met": True})
+    if big is not None:
+        found.extend(anchor_goals(big))
     fresh = min(v["ratio_to_multishot"]["fresh-control"]["median"]
                 for v in results["agents"].values())
     found.append({"goal": "multishot at least 10x faster than a fresh Control",
