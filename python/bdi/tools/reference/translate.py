@@ -499,9 +499,13 @@ def translate(agent: CompiledAgent, tabling: Tabling = "reference") -> str:
     out.append(":- discontiguous '#desire_rule'/3, '#intention_rule'/3, '#reaction_rule'/2, "
                "'#violated'/2.")
     tabled = graph.recursive() if tabling == "reference" else graph.recursive() | derived
+    mode = " as incremental" if incremental else ""
     for name, arity in sorted(tabled):
-        mode = " as incremental" if incremental else ""
         out.append(f":- table {predicate(name)}/{arity}{mode}.")
+    if tabling != "reference":
+        # derived too, as the compiler's _desire(K): every intention rule whose desire has
+        # variables calls it, which untabled re-derives every desire rule per call
+        out.append(f":- table '#desired'/1{mode}.")
     for name in sorted(wrap):  # the belief as Def. 2 names it, for the beliefs request
         out.append(f"{predicate(name)} :- {wrapped(name)}.")
     for name, arity in sorted(sensed):
