@@ -175,8 +175,9 @@ class Robot:
                        if 0.0 < along <= abs(speed) else cfg.drive_force)
 
     def place(self, x: float, y: float, theta: float) -> None:
-        """Put the robot somewhere, at rest, wheels stopped."""
+        """Put the robot somewhere, at rest, wheels stopped, its whole grip back."""
         _place_at_rest((self.body, self.floor), x, y, theta)
+        self.grip.max_force = self.config.drive_force
         self.target = (0.0, 0.0)
         self.left = self.right = 0.0
         self._floor_still = True
