@@ -57,10 +57,10 @@ class RobotConfig:
     max_wheel_acceleration: float = 2.0  # m/s^2 per wheel
     drive_force: float = 5.0  # N: the wheels' grip (rubber on felt, mu about 0.85 x m g)
     #: m/s: the geared motors' no-load speed. A DC motor's force falls linearly with its speed
-    #: (stall force at rest, none at no-load speed), so a robot driving at speed v pushes with
-    #: at most drive_force x (1 - v / no_load_speed), while one that holds still resists with
-    #: its whole grip: a pusher stalls against an equal robot instead of carrying it along.
-    #: 0.9 m/s (the 0.6 m/s cap at two thirds of it) leaves free acceleration unchanged.
+    #: (stall force at rest, none at no-load speed), so a robot moving at v the way its wheels
+    #: drive it has at most drive_force x (1 - v / no_load_speed), while one that holds still
+    #: resists with its whole grip: a pusher stalls against an equal robot instead of carrying
+    #: it along. 0.9 m/s (the 0.6 m/s cap at two thirds of it) leaves free acceleration as it was.
     no_load_speed: float = 0.9
     turn_torque: float = 0.3  # N m: the most the wheels' grip can turn the robot
     elasticity: float = 0.2

@@ -165,14 +165,15 @@ class Robot:
         self._motor_grip(speed, c, s)
 
     def _motor_grip(self, speed: float, c: float, s: float) -> None:
-        """The motors' force falls with their speed: driving along at v (no faster than the
-        wheels), they push with (1 - v / no_load_speed) of the grip; held still, braking or
-        pushed backwards, they resist with all of it."""
+        """The motors' force falls with their speed: moving at v the way its wheels drive it,
+        a robot has (1 - v / no_load_speed) of its grip; held still, or pushed against its
+        wheels' direction, it has all of it."""
         cfg = self.config
         v = _velocity(self.body)
         along = (v.x * c + v.y * s) * (1.0 if speed > 0 else -1.0 if speed < 0 else 0.0)
-        _set_max_force(self.grip, cfg.drive_force * (1.0 - along / cfg.no_load_speed)
-                       if 0.0 < along <= abs(speed) else cfg.drive_force)
+        _set_max_force(self.grip, cfg.drive_force * (1.0 - min(along, cfg.no_load_speed)
+                                                     / cfg.no_load_speed)
+                       if along > 0.0 else cfg.drive_force)
 
     def place(self, x: float, y: float, theta: float) -> None:
         """Put the robot somewhere, at rest, wheels stopped, its whole grip back."""
