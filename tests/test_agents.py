@@ -76,9 +76,9 @@ def test_striker_scores_against_statues() -> None:
     m = situation(blue=STRIKER)
     m.place(BLUE, 1, 0.1, 0.0, 0.0)
     m.place_ball(0.35, 0.05)
-    # the statues' keeper guards (its first save ends in a stuck ball and a restart; the
-    # goal comes at 31 s)
-    assert within(m, 1200, lambda r: any(e.kind == "goal" and e.team == BLUE
+    # the statues' keeper guards, and a statue now holds its ground against a ball pushed
+    # into it (the motors' curve): four stuck balls and restarts, the goal at 71 s
+    assert within(m, 2400, lambda r: any(e.kind == "goal" and e.team == BLUE
                                         for e in r.events)) is not None
 
 
