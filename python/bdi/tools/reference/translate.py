@@ -91,7 +91,7 @@ def symbol_atom(sym: clingo.Symbol) -> str:
     return f"{predicate(sym.name)}({','.join(args)})" if args else predicate(sym.name)
 
 
-def wrapped(name: str) -> str:
+def boxed_atom(name: str) -> str:
     """The stored form of a 0-arity sensed atom in the incremental mode (see UNIT)."""
     return f"{quote(BELIEF_PREFIX + name + '/0')}({UNIT})"
 
@@ -99,7 +99,7 @@ def wrapped(name: str) -> str:
 def sensed_atom(sym: clingo.Symbol, tabling: Tabling = "reference") -> str:
     """A sensed atom as the translation in mode ``tabling`` stores it."""
     if tabling == "incremental" and not sym.arguments:
-        return wrapped(sym.name)
+        return boxed_atom(sym.name)
     return symbol_atom(sym)
 
 
@@ -225,7 +225,7 @@ class _Rule:
             evals.extend(goals)
             (needs if goals else binds).update(variables_in(arg))
         if not texts and name in self.wrapped:
-            return wrapped(name), evals, needs, binds
+            return boxed_atom(name), evals, needs, binds
         goal = f"{head}({','.join(texts)})" if texts else head
         return goal, evals, needs, binds
 
@@ -507,7 +507,7 @@ def translate(agent: CompiledAgent, tabling: Tabling = "reference") -> str:
         # variables calls it, which untabled re-derives every desire rule per call
         out.append(f":- table '#desired'/1{mode}.")
     for name in sorted(wrap):  # the belief as Def. 2 names it, for the beliefs request
-        out.append(f"{predicate(name)} :- {wrapped(name)}.")
+        out.append(f"{predicate(name)} :- {boxed_atom(name)}.")
     for name, arity in sorted(sensed):
         if arity == 0 and name in wrap:
             out.append(f"'#sensed'({quote(BELIEF_PREFIX + name + '/0')}, 1).")
