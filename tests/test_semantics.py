@@ -12,6 +12,8 @@ import pytest
 
 from bdi.compiler import Selection
 from bdi.engine import Deliberator
+from bdi.engine.ground import ground
+from bdi.engine.solve import BeliefReader
 from conftest import atoms
 
 HEADER = """
@@ -65,6 +67,28 @@ def test_def2_actual_beliefs(agent, case: Case, holds: list[str], fails: list[st
     beliefs = {str(b) for b in run(agent, case, beliefs=True).beliefs or ()}
     assert set(holds) <= beliefs
     assert not set(fails) & beliefs
+
+
+@pytest.mark.parametrize(("case", "holds", "fails"), BELIEFS, ids=[c[0].name for c in BELIEFS])
+@pytest.mark.parametrize("facts", [True, False], ids=["with facts", "without facts"])
+def test_the_belief_reader_reads_what_clingo_lists(agent, case: Case, holds: list[str],
+                                                   fails: list[str], facts: bool) -> None:
+    """The engine reads beliefs from clingo's array of symbol values; through the public
+    symbols the same atoms come out, sorted, the encoding's own left out (and the strict
+    facts, when asked)."""
+    compiled = agent(case.program, Selection.AGGREGATE)
+    control, _ = ground(compiled, facts="".join(f"{a}." for a in atoms(case.percept)))
+    reader = BeliefReader(control, facts)
+    read: list[tuple[tuple[clingo.Symbol, ...], tuple[clingo.Symbol, ...], set[str]]] = []
+    control.solve(on_model=lambda m: read.append(
+        (reader.read(m), reader.read_symbols(m.symbols(atoms=True)),
+         {str(a) for a in m.symbols(atoms=True)})))
+    ((fast, public, everything),) = read
+    assert fast == public == tuple(sorted(set(fast)))
+    strict = {str(a.symbol) for a in control.symbolic_atoms if a.is_fact}
+    expected = {a for a in everything if not a.startswith(("_", "running("))}
+    expected -= set() if facts else strict
+    assert {str(b) for b in fast} == expected and set(holds) - strict <= expected
 
 
 # --------------------------------------------------------------------------- Def. 4

@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import time
 from collections.abc import Iterable, Mapping, Sequence
-from dataclasses import replace
 from types import MappingProxyType
 from typing import Any
 
@@ -29,7 +28,7 @@ from .budget import Budget, ConflictBudget, Overrun, SolveWatchdog, WallClockBud
 from .ground import ground, running_literals, sensed_literals
 from .percept_errors import Inadmissible, NoStableModel, UnknownAtoms, UnknownRunningPlan
 from .results import Cycle, Deliberation, EngineStats
-from .solve import ModelReader, read_model, solve
+from .solve import BeliefReader, ModelReader, read_model, solve
 
 Symbol = clingo.Symbol
 Literals = tuple[frozenset[int], int | None]
@@ -66,10 +65,9 @@ class Deliberator:
         #: work counted against the next solve, in the budget's unit (add_cost)
         self._extra_cost = 0
         self._beliefs = beliefs
-        #: the atoms that are facts of the ground program (strict information): left out of
-        #: the beliefs a cycle reports with ``beliefs``
-        self._facts = frozenset(a.symbol for a in self._control.symbolic_atoms if a.is_fact) \
-            if beliefs else frozenset()
+        #: the readers of a model's beliefs, with the strict facts (``deliberate``) and without
+        #: them (what a cycle reports with ``beliefs``), made when first needed
+        self._belief_readers: dict[bool, BeliefReader] = {}
         self._warnings = tuple(warnings)
         self._sensed = sensed_literals(self._control, agent.program.sensed_signatures)
         self._plans = running_literals(self._control)
@@ -171,7 +169,13 @@ class Deliberator:
         simulated match reads no clock)."""
         return time.perf_counter() if isinstance(self._budget, WallClockBudget) else None
 
-    def _solve(self, with_beliefs: bool, began: float | None) -> Deliberation:
+    def _belief_reader(self, facts: bool) -> BeliefReader:
+        reader = self._belief_readers.get(facts)
+        if reader is None:
+            reader = self._belief_readers[facts] = BeliefReader(self._control, facts)
+        return reader
+
+    def _solve(self, beliefs: BeliefReader | None, began: float | None) -> Deliberation:
         """Solve within the budget (again with violations reported, when no model means an
         inadmissible percept); ``began`` is when the cycle began (wall clock)."""
         control = self._control
@@ -180,11 +184,11 @@ class Deliberator:
             deadline = began + self._budget.seconds
             if time.perf_counter() > deadline:  # taking the percept used up the budget
                 self._overrun(began)
-        result = self._solve_once(with_beliefs, began, deadline)
+        result = self._solve_once(beliefs, began, deadline)
         if result is None:  # a violated constraint: solve again, reporting which
             control.assign_external(self._report, True)
             try:
-                result = self._solve_once(with_beliefs, began, deadline)
+                result = self._solve_once(beliefs, began, deadline)
             finally:
                 control.assign_external(self._report, False)
         if result is None:
@@ -194,9 +198,10 @@ class Deliberator:
             raise Inadmissible(deliberation.violations, deliberation)
         return deliberation
 
-    def _solve_once(self, with_beliefs: bool, began: float | None, deadline: float | None,
+    def _solve_once(self, beliefs: BeliefReader | None, began: float | None,
+                    deadline: float | None,
                     ) -> tuple[list[Symbol], tuple[Symbol, ...] | None] | None:
-        shown, result = solve(self._control, with_beliefs, deadline, self._watchdog)
+        shown, result = solve(self._control, beliefs, deadline, self._watchdog)
         budget = self._budget
         if isinstance(budget, WallClockBudget) and began is not None and deadline is not None:
             if result.interrupted or time.perf_counter() > deadline:
@@ -219,7 +224,7 @@ class Deliberator:
         began = self._began()
         try:
             self._assign(self._literals(list(percept), running))
-            return self._solve(with_beliefs, began)
+            return self._solve(self._belief_reader(True) if with_beliefs else None, began)
         finally:
             self._extra_cost = 0
 
@@ -236,10 +241,8 @@ class Deliberator:
                 self._reused += 1
             else:
                 self._assign(literals)
-                deliberation, solved = self._solve(self._beliefs, began), True
-                if self._beliefs and deliberation.beliefs is not None:
-                    deliberation = replace(deliberation, beliefs=tuple(
-                        b for b in deliberation.beliefs if b not in self._facts))
+                reader = self._belief_reader(False) if self._beliefs else None
+                deliberation, solved = self._solve(reader, began), True
                 self._last = (literals, deliberation)
                 self._solved += 1
         finally:
@@ -259,7 +262,7 @@ def deliberate_fresh(agent: CompiledAgent, percept: Iterable[Symbol],
         facts.append(f"running({running}).")
     facts.append("_report_inadmissible.")
     control, _ = ground(agent, facts="\n".join(facts))
-    result, _ = solve(control, with_beliefs)
+    result, _ = solve(control, BeliefReader(control) if with_beliefs else None)
     if result is None:
         raise NoStableModel("the belief base has no stable model for this percept")
     return read_model(*result)

@@ -16,21 +16,55 @@ Symbol = clingo.Symbol
 ShownAtoms = tuple[list[Symbol], tuple[Symbol, ...] | None]
 
 
-def solve(control: clingo.Control, with_beliefs: bool = False, deadline: float | None = None,
-          watchdog: SolveWatchdog | None = None) -> tuple[ShownAtoms | None, clingo.SolveResult]:
-    """The shown atoms of the (optimal) model, and its actual beliefs if asked for (None when
-    there is no model), with clingo's result. With a ``deadline`` (``time.perf_counter()``
-    seconds), the ``watchdog`` interrupts the solve past it."""
+class BeliefReader:
+    """Reads a model's actual beliefs: its true atoms but the encoding's internal ones and the
+    running plan (and the strict facts, with ``facts=False``), in clingo's order of symbols.
+
+    What counts and the order are worked out once for every atom of the ground program, keyed
+    by the symbol's 64-bit value: a model is then read from clingo's array of values, without
+    making a Python symbol for each of its true atoms (most are strict facts) or comparing
+    symbols from Python, which cost more than the solve. Where the clingo package does not
+    expose that array (``_p_symbols``, a version other than the pinned one), it reads the
+    symbols."""
+
+    def __init__(self, control: clingo.Control, facts: bool = True) -> None:
+        kept = sorted(atom.symbol for atom in control.symbolic_atoms
+                      if (facts or not atom.is_fact) and atom.symbol.name != RUNNING
+                      and not atom.symbol.name.startswith(INTERNAL_PREFIX))
+        self._rank = {sym: i for i, sym in enumerate(kept)}
+        self._by_value: dict[int, tuple[int, Symbol]] | None = None
+        if all(hasattr(sym, "_rep") for sym in kept):
+            self._by_value = {sym._rep: (i, sym) for i, sym in enumerate(kept)}
+
+    def read(self, model: clingo.Model) -> tuple[Symbol, ...]:
+        atoms = model.symbols(atoms=True)
+        values = getattr(atoms, "_p_symbols", None)
+        if values is not None and self._by_value is not None:
+            get = self._by_value.get
+            found = [entry for value in values if (entry := get(value)) is not None]
+            found.sort(key=lambda pair: pair[0])
+            return tuple(sym for _, sym in found)
+        return self.read_symbols(atoms)
+
+    def read_symbols(self, atoms: Iterable[Symbol]) -> tuple[Symbol, ...]:
+        """The same beliefs from a model's true atoms as clingo's public symbols."""
+        rank = self._rank.get
+        found = [(r, sym) for sym in atoms if (r := rank(sym)) is not None]
+        found.sort(key=lambda pair: pair[0])
+        return tuple(sym for _, sym in found)
+
+
+def solve(control: clingo.Control, beliefs: BeliefReader | None = None,
+          deadline: float | None = None, watchdog: SolveWatchdog | None = None,
+          ) -> tuple[ShownAtoms | None, clingo.SolveResult]:
+    """The shown atoms of the (optimal) model, and its actual beliefs if a reader is given
+    (None when there is no model), with clingo's result. With a ``deadline``
+    (``time.perf_counter()`` seconds), the ``watchdog`` interrupts the solve past it."""
     found: list[ShownAtoms] = []
 
     def on_model(model: clingo.Model) -> None:
-        beliefs = None
-        if with_beliefs:
-            beliefs = tuple(sorted(
-                sym for sym in model.symbols(atoms=True)
-                if not sym.name.startswith(INTERNAL_PREFIX) and sym.name != RUNNING
-            ))
-        found.append((list(model.symbols(shown=True)), beliefs))
+        found.append((list(model.symbols(shown=True)),
+                      None if beliefs is None else beliefs.read(model)))
 
     if deadline is not None and watchdog is not None:
         watchdog.arm(control, deadline)
@@ -48,9 +82,14 @@ class ModelReader:
     clingo's term order), remembering what each shown atom means: after the first cycles a
     model is read with one look-up per shown atom, and sorted by keys computed once."""
 
+    #: how many models' Deliberations are kept (an agent's models repeat: most cycles select
+    #: what the last one did); past it the memo starts again
+    MEMO = 512
+
     def __init__(self, plans: Iterable[Symbol] = ()) -> None:
         self._plan_rank = {p: i for i, p in enumerate(sorted(plans))}
         self._cache: dict[Symbol, tuple[str, object, tuple[object, ...]]] = {}
+        self._memo: dict[tuple[Symbol, ...], Deliberation] = {}
 
     def _rank(self, plan: Symbol) -> object:
         rank = self._plan_rank.get(plan)
@@ -78,6 +117,18 @@ class ModelReader:
 
     def read(self, symbols: Iterable[Symbol], beliefs: tuple[Symbol, ...] | None = None,
              ) -> Deliberation:
+        if beliefs is not None:
+            return self._read(symbols, beliefs)
+        key = tuple(symbols)  # one model's atoms come in one order (another: only a miss)
+        deliberation = self._memo.get(key)
+        if deliberation is None:
+            if len(self._memo) >= self.MEMO:
+                self._memo.clear()
+            deliberation = self._memo[key] = self._read(key, None)
+        return deliberation
+
+    def _read(self, symbols: Iterable[Symbol], beliefs: tuple[Symbol, ...] | None,
+              ) -> Deliberation:
         found: dict[str, list[tuple[tuple[object, ...], object]]] = {
             "justified": [], "applicable": [], "reaction": [], "inadmissible": []}
         selected = None
