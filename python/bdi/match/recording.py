@@ -31,14 +31,16 @@ Timelines: ``cycle`` (the frame, a sequence) and ``sim_time`` (simulated seconds
 
 from __future__ import annotations
 
+import functools
 import math
 import os
 from collections import defaultdict
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+import clingo
 import numpy as np
 import rerun as rr
 import rerun.blueprint as rrb
@@ -47,6 +49,7 @@ from soccersim.config import RobotConfig, WorldConfig
 
 from ..executive.agent import Step
 from ..executive.geometry import FieldGeometry
+from ..symbols import SymbolText
 
 if TYPE_CHECKING:
     from .loop import FrameReport
@@ -192,15 +195,18 @@ def blueprint(agents: Sequence[str], duration: float) -> rrb.Blueprint:
         collapse_panels=True)
 
 
+@functools.lru_cache(maxsize=4096)
 def _short(rule: str) -> str:
     """``asp/teams/paper/chase.lp:7:1`` as ``chase.lp:7``."""
     path, line = rule.rsplit(":", 2)[:2] if rule.count(":") >= 2 else (rule, "")
     return f"{Path(path).name}:{line}" if line else Path(path).name
 
 
-def _mind(record: dict[str, Any], step: Step) -> dict[str, str]:
+def _mind(record: dict[str, Any], step: Step, text: Callable[[clingo.Symbol], str] = str,
+          ) -> dict[str, str]:
     """What the recording shows of a robot's mind at one cycle: the trace's record of it, and
-    the beliefs of its model; in short (for the log and the label) and whole (the document)."""
+    the beliefs of its model; in short (for the log and the label) and whole (the document).
+    ``text`` prints a symbol (a SymbolText remembers them)."""
     selected = record.get("selected")
     if step.cycle is None:
         decision = f"did not deliberate ({step.problem})"
@@ -225,9 +231,10 @@ def _mind(record: dict[str, Any], step: Step) -> dict[str, str]:
     desires = f"desires {justified or 'none'} · intentions " + (", ".join(
         f"{a['plan']} {a['importance']}" for a in record.get("applicable", [])) or "none")
     believed = () if step.cycle is None else (step.cycle.deliberation.beliefs or ())
-    percept = set(step.percept)
-    inferred = ", ".join(f"`{b}`" for b in believed if b not in percept) or "nothing"
-    perceived = ", ".join(f"`{a}`" for a in sorted(str(a) for a in step.percept)) or "nothing"
+    percept = sorted(text(a) for a in step.percept)
+    seen = set(percept)
+    inferred = ", ".join(f"`{b}`" for b in map(text, believed) if b not in seen) or "nothing"
+    perceived = ", ".join(f"`{a}`" for a in percept) or "nothing"
     document = "\n\n".join([
         chosen,
         f"**running** `{running}` ({step.status}) · **action** `{step.action}`",
@@ -278,6 +285,8 @@ class Recorder:
         self.trails: dict[str, list[tuple[float, float]]] = defaultdict(list)
         self.desires: dict[str, dict[str, float]] = defaultdict(dict)
         self.pending = 0
+        self.text = SymbolText()
+        self.minds: dict[str, tuple[tuple[Any, ...], dict[str, str]]] = {}
 
     # -- gathering
     def _row(self, path: str, kind: str, frame: int, time: float, **values: Any) -> None:
@@ -310,7 +319,7 @@ class Recorder:
             team, number = name.split("/")
             pose = poses[name]
             colour = TEAM_COLOURS[team]
-            mind = _mind(record, step)
+            mind = self._mind_of(name, record, step)
             self._row(f"field/robots/{name}", "robot", frame, now,
                       strip=robot_outline(pose.x, pose.y, pose.theta, size), colour=colour,
                       mind=mind["document"])
@@ -344,6 +353,20 @@ class Recorder:
         self.pending += 1
         if self.pending >= self.flush_frames:
             self.flush()
+
+    def _mind_of(self, name: str, record: dict[str, Any], step: Step) -> dict[str, str]:
+        """_mind, made again only when something it shows changed since the robot's last
+        frame (most frames a robot perceives, believes and does what it did)."""
+        beliefs = None if step.cycle is None else step.cycle.deliberation.beliefs
+        key = (step.percept, beliefs, step.cycle is None, step.problem, step.status,
+               step.action, *(record.get(k) for k in ("selected", "running", "justified",
+                                                      "applicable")))
+        last = self.minds.get(name)
+        if last is not None and last[0] == key:
+            return last[1]
+        mind = _mind(record, step, self.text)
+        self.minds[name] = (key, mind)
+        return mind
 
     def _importance(self, name: str, record: dict[str, Any], frame: int, now: float) -> None:
         """Each desire's importance while it is justified: a gap, not a ramp, while it is
