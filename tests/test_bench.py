@@ -7,8 +7,13 @@ import json
 from pathlib import Path
 
 import pytest
+from clingo import Function, Symbol
 
+from bdi.bench.floor import BareClingo, SparseAssumptions
 from bdi.bench.suite import VARIANTS, BenchConfig, anchor_goals, run, table
+from bdi.compiler import compile_agent
+from bdi.engine import Deliberator
+from bdi.engine.solve import read_model
 
 
 def test_a_tiny_benchmark_run(tmp_path: Path) -> None:
@@ -24,18 +29,29 @@ def test_a_tiny_benchmark_run(tmp_path: Path) -> None:
         for figure in entry["variants"].values():
             assert 0 < figure["median_ms"] <= figure["p99_ms"]
         assert entry["ratio_to_multishot"]["fresh-control"]["median"] > 1
+        assert entry["variants"]["multishot-sparse"]["fallbacks"] >= 0
+    assert results["team_per_frame"]["both"]["sum_p99_ms"] == pytest.approx(
+        results["team_per_frame"]["paper"]["sum_p99_ms"]
+        + results["team_per_frame"]["baseline"]["sum_p99_ms"], abs=1e-3)
     (point,) = results["scaling"]
     assert point["size"] == 10 and point["ground_s"] > 0 and isinstance(point["prolog"], dict)
     for anchor in ("prolog_tabled", "prolog_incremental"):
         assert point[anchor]["cycles"] == 10 and point[anchor]["inside"]["p99_ms"] > 0
     assert 1 < point["distinct_percepts"] <= 10
     assert results["stability"]["late"]["cycle"] == 2000
-    assert results["speed"]["match_every_frame"] > 0 and results["speed"]["ssl_b_match"] > 0
+    speed = results["speed"]
+    assert speed["match_every_frame"] > 0 and speed["ssl_b_match"] > 0
+    assert speed["traced_recorded_to_world"] > 0 and speed["traced_to_world"] > 0
+    assert 0 < speed["kickoff_s"] < 60
     tournament = results["tournament"]
     assert tournament["matches"] == 2 and tournament["same_scores"]
     assert all(tournament["runs"][w]["matches_per_minute"] > 0 for w in ("0", "1", "2"))
     assert {g["goal"] for g in results["goals"]} >= {
-        "multishot at least 10x faster than a fresh Control"}
+        "multishot at least 10x faster than a fresh Control",
+        "the engine's cycle at most 1.10x clingo's bare assign + solve + read on the same "
+        "program (medians, every agent)",
+        "8 agents (both teams) deliberate in under 1/6 of a 60 Hz frame (2.78 ms, summed p99)",
+        "a 6-against-6 ssl-b match at least 5x real time"}
     text = table(results)
     assert "paper/1-striker" in text and "Goals" in text and "Tournament throughput" in text
     json.dumps(results)  # what make bench writes
@@ -59,3 +75,35 @@ def test_the_anchor_goals_at_1000_rules(tabled: float, incremental: float,
     assert anchor_goals(big)[1] == {
         "goal": "multishot p99 at most 1.0x the incrementally tabled Prolog p99 on 1,000 rules "
                 "(varying percepts)", "value": "4.0 ms; Prolog: no cycle in 100 s", "met": True}
+
+
+ADMISSIBLE = """
+% one zone for the ball, always: a percept without one is inadmissible
+#external zone(Z) : z(Z).
+z(a; b).
+:- not zone(a), not zone(b).
+desire(play, 1) :- zone(a).
+intention(play, kick).
+"""
+
+
+@pytest.mark.parametrize(("percept", "fallbacks"), [
+    ([Function("zone", [Function("a")])], 0),  # what the engine solves
+    ([Function("zone", [Function("b")])], 0),
+    ([], 1),  # no zone: the free atoms let the solver make one true, the engine has no model
+])
+def test_the_floor_and_the_sparse_lever_solve_what_the_engine_does(
+        tmp_path: Path, percept: list[Symbol], fallbacks: int) -> None:
+    path = tmp_path / "agent.lp"
+    path.write_text(ADMISSIBLE)
+    agent = compile_agent([str(path)])
+    bare, sparse = BareClingo(agent), SparseAssumptions(agent)
+    shown = bare.deliberate(percept, None)
+    deliberation = sparse.deliberate(percept, None)
+    assert sparse.fallbacks == fallbacks
+    if fallbacks == 0:
+        engine = Deliberator(agent).deliberate(percept, None)
+        assert deliberation == engine
+        assert read_model(shown) == engine
+    else:
+        assert shown == []  # no model where the engine finds none

@@ -34,6 +34,24 @@ def synthetic_agent(rules: int, folder: Path, seed: int = 1) -> str:
     return str(path)
 
 
+def interleaved(steps: dict[str, Callable[[int], object]], count: int, warmup: int,
+                ) -> dict[str, Latency]:
+    """Run every step(i) in turn for each i, warmup + count times: the variants share the
+    machine's state from moment to moment (a load that comes and goes weighs on them alike),
+    so their ratios are fair; statistics over the last count runs, in milliseconds."""
+    for i in range(warmup):
+        for step in steps.values():
+            step(i)
+    times: dict[str, list[float]] = {name: [] for name in steps}
+    clock = time.perf_counter
+    for i in range(count):
+        for name, step in steps.items():
+            start = clock()
+            step(warmup + i)
+            times[name].append((clock() - start) * 1000.0)
+    return {name: summarize(t) for name, t in times.items()}
+
+
 def latency(step: Callable[[int], object], count: int, warmup: int) -> Latency:
     """Run step(i) warmup + count times; statistics over the last count runs, in milliseconds."""
     for i in range(warmup):

@@ -52,7 +52,8 @@ from ..progress import over, shown
 from ..tools.reference.process import PrologError, PrologProcess
 from ..tools.reference.translate import Tabling
 from ..tools.space import PerceptSpace
-from .common import latency, synthetic_agent
+from .common import interleaved, latency, synthetic_agent
+from .floor import BareClingo, SparseAssumptions
 
 Symbol = clingo.Symbol
 Cycles = list[tuple[tuple[Symbol, ...], Symbol | None]]
@@ -137,14 +138,17 @@ def measure_variants(agent: CompiledAgent, cycles: Cycles, config: BenchConfig,
     need = config.warmup + config.cycles
     replay = [cycles[i % len(cycles)] for i in range(need)]
     row: dict[str, Any] = {}
+    steps: dict[str, Callable[[int], object]] = {}
     for selection in Selection:
-        compiled = compile_agent(list(agent.program.files), selection)
-        deliberator = Deliberator(compiled)
-
-        def step(i: int, d: Deliberator = deliberator) -> object:
-            return d.deliberate(*replay[i])
-        row[f"multishot-{selection.value}"] = _figure(latency(step, config.cycles,
-                                                              config.warmup))
+        deliberator = Deliberator(compile_agent(list(agent.program.files), selection))
+        steps[f"multishot-{selection.value}"] = \
+            lambda i, d=deliberator: d.deliberate(*replay[i])  # type: ignore[misc]
+    bare, sparse = BareClingo(agent), SparseAssumptions(agent)
+    steps["clingo-bare"] = lambda i: bare.deliberate(*replay[i])
+    steps["multishot-sparse"] = lambda i: sparse.deliberate(*replay[i])
+    for name, lat in interleaved(steps, config.cycles, config.warmup).items():
+        row[name] = _figure(lat)
+    row["multishot-sparse"]["fallbacks"] = sparse.fallbacks
     fresh = replay[:config.fresh_cycles + 2]
     row["fresh-control"] = _figure(latency(
         lambda i: deliberate_fresh(agent, *fresh[i]), config.fresh_cycles, warmup=2))
@@ -322,11 +326,42 @@ def bench_speed(config: BenchConfig) -> dict[str, Any]:
         if reuse:
             solved = sum(a.solved for a in result.agents)
             speed["reuse_share"] = round(1 - solved / sum(a.cycles for a in result.agents), 3)
+    # as `bdi match --out` plays it: with its trace, and with its trace and rerun recording
+    with tempfile.TemporaryDirectory() as folder:
+        options = MatchOptions(seed=config.match_seed, halves=1,
+                               half_seconds=config.match_seconds)
+        traced = play(options, trace=Path(folder) / "trace.jsonl.gz")
+        recorded = play(options, trace=Path(folder) / "trace2.jsonl.gz",
+                        record=Path(folder) / "match.rrd")
+    speed["match_traced"] = round(traced.speed, 2)
+    speed["match_traced_recorded"] = round(recorded.speed, 2)
+    world = speed["world_standing"]
+    speed["traced_to_world"] = round(traced.speed / world, 3)
+    speed["traced_recorded_to_world"] = round(recorded.speed / world, 3)
     # the second league: six a side, every agent deliberating on every frame at 60 fps
     ssl = play(MatchOptions(league="ssl-b", players=6, seed=config.match_seed, halves=1,
                             half_seconds=config.match_seconds))
     speed["ssl_b_match"] = round(ssl.speed, 2)
+    speed["kickoff_s"] = kickoff_seconds()
     return speed
+
+
+def kickoff_seconds(runs: int = 3) -> float:
+    """How long ``bdi match --out DIR`` takes from its start to the end of a match of six
+    frames (importing, compiling and grounding the eight agents, starting the recording): the
+    fastest of ``runs`` runs after a first one that warms the operating system's file cache."""
+    import subprocess
+    import sys
+
+    times = []
+    with tempfile.TemporaryDirectory() as folder:
+        for i in range(runs + 1):
+            start = time.perf_counter()
+            subprocess.run([sys.executable, "-m", "bdi", "match", "--halves", "1",
+                            "--half-seconds", "0.2", "--quiet", "--out", f"{folder}/run{i}"],
+                           check=True, capture_output=True, cwd=paths.ROOT)
+            times.append(time.perf_counter() - start)
+    return round(min(times[1:]), 2)
 
 
 def _same(runner: Any) -> Any:
@@ -372,8 +407,9 @@ def bench_tournament(config: BenchConfig) -> dict[str, Any]:
 # --------------------------------------------------------------------------- the report
 
 
-VARIANTS = ("multishot-aggregate", "multishot-optimize", "fresh-control", "prolog-inside",
-            "prolog-roundtrip", "prolog-tabled", "prolog-incremental")
+VARIANTS = ("multishot-aggregate", "clingo-bare", "multishot-sparse", "multishot-optimize",
+            "fresh-control", "prolog-inside", "prolog-roundtrip", "prolog-tabled",
+            "prolog-incremental")
 
 
 def table(results: dict[str, Any]) -> str:
@@ -397,6 +433,11 @@ def table(results: dict[str, Any]) -> str:
     team = results["team_per_frame"]
     add("")
     for name, t in team.items():
+        if name == "both":
+            add(f"both teams: 8 agents deliberate in {t['sum_median_ms']:.3f} ms median, "
+                f"{t['sum_p99_ms']:.3f} ms summed p99 = {t['sum_p99_ms'] * 60 / 1000:.1%} of a "
+                "60 Hz frame")
+            continue
         add(f"team {name}: 4 agents deliberate in {t['sum_median_ms']:.3f} ms median, "
             f"{t['sum_p99_ms']:.3f} ms summed p99 = {t['share_of_frame_p99']:.1%} of a 30 fps "
             "frame")
@@ -428,6 +469,10 @@ def table(results: dict[str, Any]) -> str:
         f"{sp['match_every_frame']}x; with the unchanged-percept shortcut "
         f"{sp['match_reuse_unchanged']}x ({sp['reuse_share']:.0%} of cycles reused); "
         f"6-against-6 ssl-b match at 60 fps {sp['ssl_b_match']}x")
+    add(f"  as `bdi match --out` plays it: with its trace {sp['match_traced']}x "
+        f"({sp['traced_to_world']}x the world alone), with its trace and recording "
+        f"{sp['match_traced_recorded']}x ({sp['traced_recorded_to_world']}x); bdi match --out "
+        f"to the end of a six-frame match {sp['kickoff_s']} s")
     t = results["tournament"]
     runs = t["runs"]
     add("")
@@ -491,13 +536,23 @@ def goals(results: dict[str, Any]) -> list[dict[str, Any]]:
                       "met": True})
     if big is not None:
         found.extend(anchor_goals(big))
+    floor = max(v["ratio_to_multishot"]["clingo-bare"]["median"] ** -1
+                for v in results["agents"].values())
+    found.append({"goal": "the engine's cycle at most 1.10x clingo's bare assign + solve + "
+                          "read on the same program (medians, every agent)",
+                  "value": f"worst {floor:.2f}x", "met": floor <= 1.10})
     fresh = min(v["ratio_to_multishot"]["fresh-control"]["median"]
                 for v in results["agents"].values())
     found.append({"goal": "multishot at least 10x faster than a fresh Control",
                   "value": f"at least {fresh:.1f}x", "met": fresh >= 10})
-    worst_team = max(t["share_of_frame_p99"] for t in results["team_per_frame"].values())
+    teams4 = {k: v for k, v in results["team_per_frame"].items() if k != "both"}
+    worst_team = max(t["share_of_frame_p99"] for t in teams4.values())
     found.append({"goal": "a 4-robot team deliberates in under 5% of a 30 fps frame (summed p99)",
                   "value": f"{worst_team:.1%}", "met": worst_team < 0.05})
+    both = results["team_per_frame"]["both"]["sum_p99_ms"]
+    found.append({"goal": "8 agents (both teams) deliberate in under 1/6 of a 60 Hz frame "
+                          "(2.78 ms, summed p99)", "value": f"{both:.2f} ms",
+                  "met": both < 1000.0 / 60.0 / 6.0})
     growth = results["stability"]["memory_growth"]
     found.append({"goal": "memory after 100,000 cycles within 5% of memory after 1,000",
                   "value": f"{growth:+.2%}", "met": abs(growth) <= 0.05})
@@ -506,9 +561,19 @@ def goals(results: dict[str, Any]) -> list[dict[str, Any]]:
                   "value": f"{speed}x (every frame solved); "
                            f"{results['speed']['match_reuse_unchanged']}x with the shortcut",
                   "met": speed >= 20})
-    ssl = results["speed"]["ssl_b_match"]
-    found.append({"goal": "a 6-against-6 ssl-b match of 2 x 300 s in under 5 minutes (2x real "
-                          "time)", "value": f"{ssl}x", "met": ssl >= 2.0})
+    sp = results["speed"]
+    for key, name, bound in (("traced_recorded", "with its trace and recording", 0.10),
+                             ("traced", "with its trace", 0.15)):
+        ratio = sp[f"{key}_to_world"]
+        found.append({"goal": f"a 4-against-4 match {name} at least {bound:.2f}x the world "
+                              f"alone's speed ({bound * 200:.0f}x real time on a 200x world)",
+                      "value": f"{ratio:.3f}x ({sp[f'match_{key}']}x real time, the world "
+                               f"{sp['world_standing']}x)", "met": ratio >= bound})
+    ssl = sp["ssl_b_match"]
+    found.append({"goal": "a 6-against-6 ssl-b match at least 5x real time",
+                  "value": f"{ssl}x", "met": ssl >= 5.0})
+    found.append({"goal": "bdi match --out to the end of a six-frame match in under 3 s",
+                  "value": f"{sp['kickoff_s']:.2f} s", "met": sp["kickoff_s"] < 3.0})
     return found
 
 
@@ -523,6 +588,8 @@ def team_per_frame(agents: dict[str, Any]) -> dict[str, Any]:
         t = teams.setdefault(team, {"sum_median_ms": 0.0, "sum_p99_ms": 0.0})
         t["sum_median_ms"] += fig["median_ms"]
         t["sum_p99_ms"] += fig["p99_ms"]
+    teams["both"] = {key: sum(t[key] for t in list(teams.values()))
+                     for key in ("sum_median_ms", "sum_p99_ms")}
     for t in teams.values():
         t["share_of_frame_p99"] = round(t["sum_p99_ms"] / frame_ms, 4)
         t["sum_median_ms"] = round(t["sum_median_ms"], 4)

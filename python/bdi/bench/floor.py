@@ -1,0 +1,93 @@
+"""Two ways of solving an agent's cycle that the bench measures beside the engine, on the same
+ground program and the same cycles:
+
+* ``BareClingo``, the floor: clingo alone on the engine's Control (the externals that changed
+  assigned, one solve, the shown atoms read as symbols), without anything the engine adds
+  (percept checks, the budget, the Deliberation). The engine's cycle is held to a small
+  multiple of it.
+* ``SparseAssumptions``, a lever measured against the engine's way: the sensed and running
+  externals left free, a domain heuristic deciding them false first, and only the true atoms
+  and the running plan passed as assumptions, so that no external is assigned between solves
+  (no step transition in clasp). Its model is the engine's only when nothing made a free atom
+  true (an admissibility constraint can): it shows the sensed atoms and counts them, and such
+  a cycle is counted as a fallback.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import clingo
+
+from ..compiler import CompiledAgent
+from ..engine.ground import ground, running_literals, sensed_literals
+from ..engine.results import Deliberation
+from ..engine.solve import ModelReader
+
+Symbol = clingo.Symbol
+REPORT = clingo.Function("_report_inadmissible")
+
+
+class BareClingo:
+    """clingo's own assign + solve + read of the shown atoms, on the engine's program."""
+
+    def __init__(self, agent: CompiledAgent) -> None:
+        self.control, _ = ground(agent)
+        self.sensed = sensed_literals(self.control, agent.program.sensed_signatures)
+        self.plans = running_literals(self.control)
+        self.control.assign_external(REPORT, False)
+        self._true: set[int] = set()
+        self._running: int | None = None
+
+    def deliberate(self, percept: Sequence[Symbol], running: Symbol | None) -> list[Symbol]:
+        assign = self.control.assign_external
+        true = {self.sensed[atom] for atom in percept}
+        for literal in self._true - true:
+            assign(literal, False)
+        for literal in true - self._true:
+            assign(literal, True)
+        self._true = true
+        plan = None if running is None else self.plans[running]
+        if plan != self._running:
+            if self._running is not None:
+                assign(self._running, False)
+            if plan is not None:
+                assign(plan, True)
+            self._running = plan
+        found: list[list[Symbol]] = []
+        self.control.solve(on_model=lambda model: found.append(list(model.symbols(shown=True))))
+        return found[-1] if found else []
+
+
+class SparseAssumptions:
+    """The cycle with free externals, a false-first domain heuristic and assumptions."""
+
+    def __init__(self, agent: CompiledAgent) -> None:
+        signatures = agent.program.sensed_signatures
+        shows = "".join(f"#show {name}/{arity}.\n" for name, arity in sorted(signatures))
+        self.control, _ = ground(agent, facts=shows, arguments=["--heuristic=Domain"])
+        self.sensed = sensed_literals(self.control, signatures)
+        self.plans = running_literals(self.control)
+        self._sensed_names = {name for name, _ in signatures}
+        self.control.assign_external(REPORT, False)
+        free = [*self.sensed.values(), *self.plans.values()]
+        with self.control.backend() as backend:
+            for literal in free:
+                backend.add_heuristic(literal, clingo.backend.HeuristicType.False_, 1, 1000, [])
+        for literal in free:
+            self.control.assign_external(literal, None)
+        self._reader = ModelReader(self.plans)
+        self.fallbacks = 0
+
+    def deliberate(self, percept: Sequence[Symbol], running: Symbol | None) -> Deliberation:
+        assumptions = [self.sensed[atom] for atom in percept]
+        if running is not None:
+            assumptions.append(self.plans[running])
+        found: list[list[Symbol]] = []
+        self.control.solve(assumptions=assumptions,
+                           on_model=lambda model: found.append(list(model.symbols(shown=True))))
+        shown = found[-1] if found else []
+        names = self._sensed_names
+        if sum(1 for sym in shown if sym.name in names) != len(percept):
+            self.fallbacks += 1  # a free atom made true: the engine's model is not this one
+        return self._reader.read([sym for sym in shown if sym.name not in names])
