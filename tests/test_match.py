@@ -41,3 +41,20 @@ def test_bad_match_arguments(bdi) -> None:
     assert "shipped: baseline, paper, wall, zonal" in run.err
     run = bdi("match", "--faults", "drop=0.9", "--half-seconds", "1")
     assert run.code == 2 and "--faults 'drop=0.9'" in run.err
+
+
+def test_a_role_is_compiled_again_only_when_a_file_it_read_changed(tmp_path: Path) -> None:
+    """A process that plays many matches compiles each role once; an edit to the role or to
+    a file it includes is read at the next match."""
+    from bdi.match.loop import compiled_role
+
+    common, role = tmp_path / "common.lp", tmp_path / "role.lp"
+    common.write_text("#external near.\n")
+    role.write_text('#include "common.lp".\ndesire(play, 1) :- near.\nintention(play, shoot).\n')
+    first = compiled_role([str(role)], None)
+    assert compiled_role([str(role)], None) is first
+    common.write_text("#external near.\n#external far.\n")  # the included file changed
+    second = compiled_role([str(role)], None)
+    assert second is not first
+    assert {sig[0] for sig in second.program.sensed_signatures} == {"near", "far"}
+    assert compiled_role([str(role)], 100_000) is not second  # another ground limit

@@ -34,6 +34,7 @@ from ..executive.omni_plans import OMNI_PLAN_TYPES
 from ..executive.pacing import CommandPacer
 from ..executive.sensorial import LEAGUE_SENSORIAL, SensorialConfig, TeamView
 from ..executive.tracker import ObjectTracker
+from ..language.sources import content_hash
 from ..latency import summarize
 from ..progress import bar
 from ..symbols import SymbolText
@@ -89,6 +90,24 @@ def match_world(base: WorldConfig, faults: Faults, players: int, halves: int,
                                      half_seconds=half_seconds))
 
 
+#: The agents this process compiled, by their files and ground limit, with the content hash
+#: of every file each was read from: a process that plays many matches (a tournament's
+#: worker) reads and checks a role once, and again only when one of its files changed.
+_COMPILED: dict[tuple[tuple[str, ...], int | None], tuple[CompiledAgent, dict[str, str]]] = {}
+
+
+def compiled_role(files: list[str], ground_limit: int | None) -> CompiledAgent:
+    """compile_agent(files), remembered while the content of every file it read is the same."""
+    key = (tuple(files), ground_limit)
+    known = _COMPILED.get(key)
+    if known is not None and all(content_hash(path) == digest
+                                 for path, digest in known[1].items()):
+        return known[0]
+    agent = compile_agent(files, ground_limit=ground_limit)
+    _COMPILED[key] = (agent, {path: content_hash(path) for path in agent.program.sources})
+    return agent
+
+
 def compile_roles(roles: list[Path], league_name: str, ground_limit: int | None,
                   ) -> dict[Path, CompiledAgent]:
     """Each role file compiled once, with what its league adds to the percept's vocabulary
@@ -98,8 +117,7 @@ def compile_roles(roles: list[Path], league_name: str, ground_limit: int | None,
     compiled: dict[Path, CompiledAgent] = {}
     for path in roles:
         if path not in compiled:
-            compiled[path] = compile_agent([relative(path), *interface],
-                                           ground_limit=ground_limit)
+            compiled[path] = compiled_role([relative(path), *interface], ground_limit)
     return compiled
 
 
