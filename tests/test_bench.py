@@ -75,6 +75,8 @@ def test_the_anchor_goals_at_1000_rules(tabled: float, incremental: float,
     assert anchor_goals(big)[1] == {
         "goal": "multishot p99 at most 1.0x the incrementally tabled Prolog p99 on 1,000 rules "
                 "(varying percepts)", "value": "4.0 ms; Prolog: no cycle in 100 s", "met": True}
+    big["prolog_incremental"] = "failed: the reference did not answer within 10 s"
+    assert not anchor_goals(big)[1]["met"]  # a failure is no figure, and meets no goal
 
 
 ADMISSIBLE = """

@@ -196,13 +196,19 @@ def bench_agents(config: BenchConfig, prolog: PrologProcess | None,
 
 
 def _with_budget(seconds: float, prolog: PrologProcess, work: Callable[[], Any]) -> Any:
-    """Run work against the reference; past the budget the process is killed (None)."""
-    timer = threading.Timer(seconds, prolog.kill)
+    """Run work against the reference; past the budget the process is killed and this says
+    so; an error of the reference's is said as it is."""
+    fired: list[bool] = []
+
+    def stop() -> None:
+        fired.append(True)
+        prolog.kill()
+    timer = threading.Timer(seconds, stop)
     timer.start()
     try:
         return work()
-    except PrologError:
-        return None
+    except PrologError as error:
+        return f"no cycle in {seconds:.0f} s" if fired else f"failed: {error}"
     finally:
         timer.cancel()
 
@@ -212,7 +218,8 @@ def _prolog_point(agent: CompiledAgent, replay: Cycles, budget: float,
     """The Prolog reference, or an anchor, on a scaling replay in a process of its own (so
     that the budget's kill stops it alone): load time and the times inside Prolog after the
     warm-up, or the one cycle when the first is slow, or what did not finish in budget."""
-    with PrologProcess() as prolog:
+    # the budget bounds the whole point; no request of its own is bounded tighter
+    with PrologProcess(timeout=budget) as prolog:
         def run() -> dict[str, Any]:
             t0 = time.perf_counter()
             reference = prolog.load(agent, tabling)
@@ -225,8 +232,8 @@ def _prolog_point(agent: CompiledAgent, replay: Cycles, budget: float,
                 inside = reference.timed_cycles(replay)[20:]
             return {"load_s": round(load_s, 3), "cycles": len(inside),
                     "inside": _figure(summarize([us / 1000.0 for us in inside]))}
-        point: dict[str, Any] | None = _with_budget(budget, prolog, run)
-        return point or f"no cycle in {budget:.0f} s"
+        point: dict[str, Any] | str = _with_budget(budget, prolog, run)
+        return point
 
 
 def scaling_point(rules: int, cycles: int, prolog_budget: float, with_prolog: bool,
@@ -512,9 +519,10 @@ def anchor_goals(big: dict[str, Any]) -> list[dict[str, Any]]:
         if isinstance(anchor, dict):
             r = big["multishot"]["p99_ms"] / anchor["inside"]["p99_ms"]
             found.append({"goal": goal, "value": f"{r:.2g}x ({percepts})", "met": r <= bound})
-        elif isinstance(anchor, str):  # the anchor did not finish
+        elif isinstance(anchor, str):  # the anchor did not finish in budget, or failed
             found.append({"goal": goal, "value": f"{big['multishot']['p99_ms']:.1f} ms; "
-                                                 f"Prolog: {anchor}", "met": True})
+                                                 f"Prolog: {anchor}",
+                          "met": anchor.startswith("no cycle")})
     return found
 
 
@@ -530,10 +538,10 @@ def goals(results: dict[str, Any]) -> list[dict[str, Any]]:
         r = big["multishot"]["p99_ms"] / big["prolog"]["inside"]["p99_ms"]
         found.append({"goal": "multishot p99 at most Prolog p99 on 1,000 rules",
                       "value": f"{r:.2g}x", "met": r <= 1.0})
-    elif big is not None and isinstance(big["prolog"], str):  # the reference did not finish
+    elif big is not None and isinstance(big["prolog"], str):  # not in budget, or failed
         found.append({"goal": "multishot p99 at most Prolog p99 on 1,000 rules",
                       "value": f"{big['multishot']['p99_ms']:.1f} ms; Prolog: {big['prolog']}",
-                      "met": True})
+                      "met": big["prolog"].startswith("no cycle")})
     if big is not None:
         found.extend(anchor_goals(big))
     floor = max(v["ratio_to_multishot"]["clingo-bare"]["median"] ** -1
@@ -606,7 +614,7 @@ def run(config: BenchConfig, with_prolog: bool = True,
                    f"Python {platform.python_version()}, clingo {clingo.__version__}",
         "config": asdict(config)}
     say("agents ...")
-    prolog = PrologProcess() if with_prolog else None
+    prolog = PrologProcess(timeout=config.prolog_budget_s) if with_prolog else None
     try:
         results["agents"] = bench_agents(config, prolog, say, quiet)
     finally:
