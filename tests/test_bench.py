@@ -33,6 +33,10 @@ def test_a_tiny_benchmark_run(tmp_path: Path) -> None:
     assert results["team_per_frame"]["both"]["sum_p99_ms"] == pytest.approx(
         results["team_per_frame"]["paper"]["sum_p99_ms"]
         + results["team_per_frame"]["baseline"]["sum_p99_ms"], abs=1e-3)
+    ssl = results["ssl_agents"]
+    assert len(ssl["agents"]) == 12 and "baseline/5-chaser" in ssl["agents"]
+    assert ssl["sum_p99_ms"] == pytest.approx(
+        sum(a["multishot-aggregate"]["p99_ms"] for a in ssl["agents"].values()), abs=1e-3)
     (point,) = results["scaling"]
     assert point["size"] == 10 and point["ground_s"] > 0 and isinstance(point["prolog"], dict)
     for anchor in ("prolog_tabled", "prolog_incremental"):
@@ -49,7 +53,7 @@ def test_a_tiny_benchmark_run(tmp_path: Path) -> None:
     assert {g["goal"] for g in results["goals"]} >= {
         "multishot at least 10x faster than a fresh Control",
         "the engine's cycle at most 1.10x clingo's bare assign + solve + read on the same "
-        "program (medians, every agent)",
+        "program (medians, every agent of both leagues)",
         "8 agents (both teams) deliberate in under 1/6 of a 60 Hz frame (2.78 ms, summed p99)",
         "a 6-against-6 ssl-b match at least 5x real time"}
     text = table(results)

@@ -3,7 +3,8 @@ ground program and the same cycles:
 
 * ``BareClingo``, the floor: clingo alone on the engine's Control (the externals that changed
   assigned, one solve, the shown atoms read as symbols), without anything the engine adds
-  (percept checks, the budget, the Deliberation). The engine's cycle is held to a small
+  (looking the percept's atoms up, checks, the budget, the Deliberation): the literals of the
+  cycles it replays are looked up before it is timed. The engine's cycle is held to a small
   multiple of it.
 * ``SparseAssumptions``, a lever measured against the engine's way: the sensed and running
   externals left free, a domain heuristic deciding them false first, and only the true atoms
@@ -36,12 +37,22 @@ class BareClingo:
         self.sensed = sensed_literals(self.control, agent.program.sensed_signatures)
         self.plans = running_literals(self.control)
         self.control.assign_external(REPORT, False)
-        self._true: set[int] = set()
+        self._true: frozenset[int] = frozenset()
         self._running: int | None = None
+        self._literals: dict[int, tuple[Sequence[Symbol], frozenset[int]]] = {}
+
+    def prepare(self, cycles: Sequence[tuple[Sequence[Symbol], Symbol | None]]) -> None:
+        """Look up the literals of the percepts to replay (kept by the percept objects)."""
+        for percept, _ in cycles:
+            self._literals[id(percept)] = (percept, self._lookup(percept))
+
+    def _lookup(self, percept: Sequence[Symbol]) -> frozenset[int]:
+        return frozenset(self.sensed[atom] for atom in percept)
 
     def deliberate(self, percept: Sequence[Symbol], running: Symbol | None) -> list[Symbol]:
         assign = self.control.assign_external
-        true = {self.sensed[atom] for atom in percept}
+        known = self._literals.get(id(percept))
+        true = known[1] if known is not None and known[0] is percept else self._lookup(percept)
         for literal in self._true - true:
             assign(literal, False)
         for literal in true - self._true:

@@ -8,16 +8,23 @@ seeded sequence of (percept, running plan) cycles:
 
 * **agents**: the paper's agent (sampled admissible percepts) and every shipped team agent
   (the percepts it had in a seeded match), through the multi-shot engine with the default
-  selection encoding, the other encoding, a fresh Control grounded every cycle, and the Prolog
+  selection encoding, clingo's bare cycle on the same program (the engine's floor), the
+  sparse-assumption lever (bench/floor.py), the other encoding (these four run in turn, cycle
+  by cycle), a fresh Control grounded every cycle, and the Prolog
   reference in one persistent ``swipl`` (timed inside Prolog, and round trip from Python),
   beside its two fair anchors from the same translation, timed inside Prolog: every derived
   belief tabled (``prolog-tabled``), and tabled incrementally with the percept applied as a
   delta (``prolog-incremental``);
+* **ssl-b agents**: the second league's twelve agents on a seeded ssl-b match's percepts, the
+  engine beside clingo's bare cycle, and the twelve summed against a 60 Hz frame;
 * **scaling**: synthetic agents of 10 to 10,000 rules, each in a process of its own: grounding
   time, per-cycle latency, resident memory, the Prolog reference's and its anchors', on
   sampled percepts that vary at every size (the number of distinct ones replayed is reported);
 * **stability**: one agent for 100,000 cycles, latency and memory early and late;
-* **speed**: the world alone and a whole 4-against-4 match, in simulated seconds per wall second;
+* **speed**: the world alone and a whole 4-against-4 match, in simulated seconds per wall second
+  (deliberating every frame, with the unchanged-percept shortcut, with the trace, with the
+  trace and the recording, the last two also as ratios to the world alone), a 6-against-6
+  ssl-b match, and the time `bdi match --out` takes to the end of a six-frame match;
 * **tournament**: matches a minute on Ray with 1 and 2 workers (the Ray instance's start timed
   apart), and with 0 (one after the other in this process).
 
@@ -115,18 +122,53 @@ def sampled_cycles(agent: CompiledAgent, count: int, seed: int = 1) -> Cycles:
 def match_cycles(seed: int, seconds: float) -> dict[Path, Cycles]:
     """What every agent of both shipped teams perceived, per cycle, in a seeded match (the
     paper's team against the baseline), with the running plan each cycle started from."""
+    return {path: cycles for path, (_, cycles) in league_cycles(seed, seconds).items()}
+
+
+def league_cycles(seed: int, seconds: float, league: str = "paper", players: int = 4,
+                  ) -> dict[Path, tuple[CompiledAgent, Cycles]]:
+    """match_cycles in a league, with each role's agent as the match compiled it (a league
+    other than the paper's adds to the percept's vocabulary)."""
     from ..match import Match, MatchOptions
 
-    recorded: dict[Path, Cycles] = {}
-    match = Match(MatchOptions(seed=seed, halves=1, half_seconds=seconds,
-                               reuse_unchanged=False))
+    recorded: dict[Path, tuple[CompiledAgent, Cycles]] = {}
+    match = Match(MatchOptions(league=league, players=players, seed=seed, halves=1,
+                               half_seconds=seconds, reuse_unchanged=False))
     files = [p for team in match.roles.values() for p in team]
     while not match.sim.finished:
         report = match.step()
-        for path, step in zip(files, report.steps, strict=True):
+        for path, agent, step in zip(files, match.agents, report.steps, strict=True):
             if step.cycle is not None:
-                recorded.setdefault(path, []).append((step.percept, step.was_running))
+                recorded.setdefault(path, (agent.agent, []))[1].append(
+                    (step.percept, step.was_running))
     return recorded
+
+
+def _engine_and_floor(agent: CompiledAgent, cycles: Cycles, config: BenchConfig,
+                      ) -> dict[str, Any]:
+    replay = [cycles[i % len(cycles)] for i in range(config.warmup + config.cycles)]
+    engine, bare = Deliberator(agent), BareClingo(agent)
+    bare.prepare(replay)
+    lat = interleaved({"multishot-aggregate": lambda i: engine.deliberate(*replay[i]),
+                       "clingo-bare": lambda i: bare.deliberate(*replay[i])},
+                      config.cycles, config.warmup)
+    return {name: _figure(figure) for name, figure in lat.items()}
+
+
+def bench_ssl_agents(config: BenchConfig, say: Callable[[str], None]) -> dict[str, Any]:
+    """The second league's twelve agents (the paper team and the baseline, six a side) on
+    the percepts of a seeded ssl-b match at 60 fps: each through the engine and clingo's bare
+    cycle, run in turn, and the twelve summed against a 60 Hz frame."""
+    seconds = max(2.0, (config.warmup + config.cycles) / 60.0)
+    agents: dict[str, Any] = {}
+    for path, (agent, cycles) in league_cycles(config.match_seed, seconds, "ssl-b", 6).items():
+        agents[f"{path.parent.parent.name}/{path.stem}"] = _engine_and_floor(agent, cycles,
+                                                                             config)
+    say("  ssl-b agents: done")
+    median = sum(a["multishot-aggregate"]["median_ms"] for a in agents.values())
+    p99 = sum(a["multishot-aggregate"]["p99_ms"] for a in agents.values())
+    return {"agents": agents, "sum_median_ms": round(median, 4), "sum_p99_ms": round(p99, 4),
+            "share_of_60hz_frame_p99": round(p99 * 60 / 1000, 4)}
 
 
 # --------------------------------------------------------------------------- variants
@@ -144,6 +186,7 @@ def measure_variants(agent: CompiledAgent, cycles: Cycles, config: BenchConfig,
         steps[f"multishot-{selection.value}"] = \
             lambda i, d=deliberator: d.deliberate(*replay[i])  # type: ignore[misc]
     bare, sparse = BareClingo(agent), SparseAssumptions(agent)
+    bare.prepare(replay)
     steps["clingo-bare"] = lambda i: bare.deliberate(*replay[i])
     steps["multishot-sparse"] = lambda i: sparse.deliberate(*replay[i])
     for name, lat in interleaved(steps, config.cycles, config.warmup).items():
@@ -448,6 +491,17 @@ def table(results: dict[str, Any]) -> str:
         add(f"team {name}: 4 agents deliberate in {t['sum_median_ms']:.3f} ms median, "
             f"{t['sum_p99_ms']:.3f} ms summed p99 = {t['share_of_frame_p99']:.1%} of a 30 fps "
             "frame")
+    ssl = results["ssl_agents"]
+    add("")
+    add("ssl-b, 6 against 6 at 60 fps: per-cycle latency, median / p99 in ms (engine, and "
+        "clingo's bare cycle)")
+    for name, row in ssl["agents"].items():
+        e, b = row["multishot-aggregate"], row["clingo-bare"]
+        add(f"  {name:<26} {e['median_ms']:.3f}/{e['p99_ms']:.3f}   bare "
+            f"{b['median_ms']:.3f}/{b['p99_ms']:.3f}")
+    add(f"  12 agents deliberate in {ssl['sum_median_ms']:.3f} ms median, "
+        f"{ssl['sum_p99_ms']:.3f} ms summed p99 = {ssl['share_of_60hz_frame_p99']:.1%} of a "
+        "60 Hz frame")
     add("")
     add("Scaling (synthetic agents; one process each; percepts: distinct percepts replayed; "
         "Prolog timed inside, tabled and incremental are its anchors)")
@@ -544,10 +598,12 @@ def goals(results: dict[str, Any]) -> list[dict[str, Any]]:
                       "met": big["prolog"].startswith("no cycle")})
     if big is not None:
         found.extend(anchor_goals(big))
-    floor = max(v["ratio_to_multishot"]["clingo-bare"]["median"] ** -1
-                for v in results["agents"].values())
+    floor = max([v["ratio_to_multishot"]["clingo-bare"]["median"] ** -1
+                 for v in results["agents"].values()]
+                + [row["multishot-aggregate"]["median_ms"] / row["clingo-bare"]["median_ms"]
+                   for row in results["ssl_agents"]["agents"].values()])
     found.append({"goal": "the engine's cycle at most 1.10x clingo's bare assign + solve + "
-                          "read on the same program (medians, every agent)",
+                          "read on the same program (medians, every agent of both leagues)",
                   "value": f"worst {floor:.2f}x", "met": floor <= 1.10})
     fresh = min(v["ratio_to_multishot"]["fresh-control"]["median"]
                 for v in results["agents"].values())
@@ -621,6 +677,7 @@ def run(config: BenchConfig, with_prolog: bool = True,
         if prolog is not None:
             prolog.close()
     results["team_per_frame"] = team_per_frame(results["agents"])
+    results["ssl_agents"] = bench_ssl_agents(config, say)
     say("scaling ...")
     results["scaling"] = bench_scaling(config, with_prolog, say, quiet)
     say("stability ...")
