@@ -28,7 +28,7 @@ from .budget import Budget, ConflictBudget, Overrun, SolveWatchdog, WallClockBud
 from .ground import ground, running_literals, sensed_literals
 from .percept_errors import Inadmissible, NoStableModel, UnknownAtoms, UnknownRunningPlan
 from .results import Cycle, Deliberation, EngineStats
-from .solve import BeliefReader, ModelReader, read_model, solve
+from .solve import BeliefReader, ModelReader, ShownAtoms, read_model, solve
 
 Symbol = clingo.Symbol
 Literals = tuple[frozenset[int], int | None]
@@ -200,7 +200,7 @@ class Deliberator:
 
     def _solve_once(self, beliefs: BeliefReader | None, began: float | None,
                     deadline: float | None,
-                    ) -> tuple[list[Symbol], tuple[Symbol, ...] | None] | None:
+                    ) -> ShownAtoms | None:
         shown, result = solve(self._control, beliefs, deadline, self._watchdog)
         budget = self._budget
         if isinstance(budget, WallClockBudget) and began is not None and deadline is not None:

@@ -3,7 +3,7 @@ Deliberation."""
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from typing import Any
 
 import clingo
@@ -13,7 +13,7 @@ from .budget import SolveWatchdog
 from .results import Applicable, Deliberation, Justified, Reaction, Selected, Violation
 
 Symbol = clingo.Symbol
-ShownAtoms = tuple[list[Symbol], tuple[Symbol, ...] | None]
+ShownAtoms = tuple[Sequence[Symbol], tuple[Symbol, ...] | None]
 
 
 class BeliefReader:
@@ -63,7 +63,7 @@ def solve(control: clingo.Control, beliefs: BeliefReader | None = None,
     found: list[ShownAtoms] = []
 
     def on_model(model: clingo.Model) -> None:
-        found.append((list(model.symbols(shown=True)),
+        found.append((model.symbols(shown=True),  # read only if the memo has it not
                       None if beliefs is None else beliefs.read(model)))
 
     if deadline is not None and watchdog is not None:
@@ -89,7 +89,7 @@ class ModelReader:
     def __init__(self, plans: Iterable[Symbol] = ()) -> None:
         self._plan_rank = {p: i for i, p in enumerate(sorted(plans))}
         self._cache: dict[Symbol, tuple[str, object, tuple[object, ...]]] = {}
-        self._memo: dict[tuple[Symbol, ...], Deliberation] = {}
+        self._memo: dict[tuple[object, ...], Deliberation] = {}
 
     def _rank(self, plan: Symbol) -> object:
         rank = self._plan_rank.get(plan)
@@ -117,17 +117,22 @@ class ModelReader:
 
     def read(self, symbols: Iterable[Symbol], beliefs: tuple[Symbol, ...] | None = None,
              ) -> Deliberation:
+        """The Deliberation of a model's shown atoms: clingo's sequence of them (keyed by
+        its 64-bit symbol values, no Python symbol made when the memo has it) or any
+        iterable of symbols."""
         if beliefs is not None:
-            return self._read(symbols, beliefs)
-        key = tuple(symbols)  # one model's atoms come in one order (another: only a miss)
+            return self._read(list(symbols), beliefs)
+        values = getattr(symbols, "_p_symbols", None)
+        # one model's atoms come in one order (another order is only a miss)
+        key: tuple[object, ...] = tuple(values) if values is not None else tuple(symbols)
         deliberation = self._memo.get(key)
         if deliberation is None:
             if len(self._memo) >= self.MEMO:
                 self._memo.clear()
-            deliberation = self._memo[key] = self._read(key, None)
+            deliberation = self._memo[key] = self._read(list(symbols), None)
         return deliberation
 
-    def _read(self, symbols: Iterable[Symbol], beliefs: tuple[Symbol, ...] | None,
+    def _read(self, symbols: list[Symbol], beliefs: tuple[Symbol, ...] | None,
               ) -> Deliberation:
         found: dict[str, list[tuple[tuple[object, ...], object]]] = {
             "justified": [], "applicable": [], "reaction": [], "inadmissible": []}
