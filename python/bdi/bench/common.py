@@ -54,13 +54,4 @@ def interleaved(steps: dict[str, Callable[[int], object]], count: int, warmup: i
 
 def latency(step: Callable[[int], object], count: int, warmup: int) -> Latency:
     """Run step(i) warmup + count times; statistics over the last count runs, in milliseconds."""
-    for i in range(warmup):
-        step(i)
-    times: list[float] = []
-    clock = time.perf_counter
-    for i in range(count):
-        start = clock()
-        step(warmup + i)
-        times.append((clock() - start) * 1000.0)
-    return summarize(times)
-
+    return interleaved({"step": step}, count, warmup)["step"]

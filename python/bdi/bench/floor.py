@@ -21,6 +21,7 @@ from collections.abc import Sequence
 import clingo
 
 from ..compiler import CompiledAgent
+from ..engine.deliberator import assign_changed
 from ..engine.ground import ground, running_literals, sensed_literals
 from ..engine.results import Deliberation
 from ..engine.solve import ModelReader
@@ -50,21 +51,11 @@ class BareClingo:
         return frozenset(self.sensed[atom] for atom in percept)
 
     def deliberate(self, percept: Sequence[Symbol], running: Symbol | None) -> list[Symbol]:
-        assign = self.control.assign_external
         known = self._literals.get(id(percept))
         true = known[1] if known is not None and known[0] is percept else self._lookup(percept)
-        for literal in self._true - true:
-            assign(literal, False)
-        for literal in true - self._true:
-            assign(literal, True)
-        self._true = true
         plan = None if running is None else self.plans[running]
-        if plan != self._running:
-            if self._running is not None:
-                assign(self._running, False)
-            if plan is not None:
-                assign(plan, True)
-            self._running = plan
+        assign_changed(self.control, (self._true, self._running), (true, plan))
+        self._true, self._running = true, plan
         found: list[list[Symbol]] = []
         self.control.solve(on_model=lambda model: found.append(list(model.symbols(shown=True))))
         return found[-1] if found else []

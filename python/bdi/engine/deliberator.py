@@ -34,6 +34,22 @@ Symbol = clingo.Symbol
 Literals = tuple[frozenset[int], int | None]
 
 
+def assign_changed(control: clingo.Control, assigned: Literals, wanted: Literals) -> None:
+    """Make the externals hold ``wanted`` where they hold ``assigned``, assigning only those
+    that change: the sensed atoms (their true literals), then the running plan's literal."""
+    (was_true, was_running), (true, running) = assigned, wanted
+    assign = control.assign_external
+    for literal in was_true - true:
+        assign(literal, False)
+    for literal in true - was_true:
+        assign(literal, True)
+    if running != was_running:
+        if was_running is not None:
+            assign(was_running, False)
+        if running is not None:
+            assign(running, True)
+
+
 class Deliberator:
     """The deliberative layer of one agent: ground once, then solve every cycle.
 
@@ -149,19 +165,8 @@ class Deliberator:
 
     def _assign(self, literals: Literals) -> None:
         """Assign the externals that changed: sensed atoms, then the running plan."""
-        true, running_literal = literals
-        assign = self._control.assign_external
-        for literal in self._true - true:
-            assign(literal, False)
-        for literal in true - self._true:
-            assign(literal, True)
-        self._true = true
-        if running_literal != self._running_literal:
-            if self._running_literal is not None:
-                assign(self._running_literal, False)
-            if running_literal is not None:
-                assign(running_literal, True)
-            self._running_literal = running_literal
+        assign_changed(self._control, (self._true, self._running_literal), literals)
+        self._true, self._running_literal = literals
 
     # -- steps 2 to 5
     def _began(self) -> float | None:

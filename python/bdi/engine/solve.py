@@ -41,17 +41,19 @@ class BeliefReader:
         values = getattr(atoms, "_p_symbols", None)
         if values is not None and self._by_value is not None:
             get = self._by_value.get
-            found = [entry for value in values if (entry := get(value)) is not None]
-            found.sort(key=lambda pair: pair[0])
-            return tuple(sym for _, sym in found)
+            return _in_rank_order([entry for value in values
+                                   if (entry := get(value)) is not None])
         return self.read_symbols(atoms)
 
     def read_symbols(self, atoms: Iterable[Symbol]) -> tuple[Symbol, ...]:
         """The same beliefs from a model's true atoms as clingo's public symbols."""
         rank = self._rank.get
-        found = [(r, sym) for sym in atoms if (r := rank(sym)) is not None]
-        found.sort(key=lambda pair: pair[0])
-        return tuple(sym for _, sym in found)
+        return _in_rank_order([(r, sym) for sym in atoms if (r := rank(sym)) is not None])
+
+
+def _in_rank_order(ranked: list[tuple[int, Symbol]]) -> tuple[Symbol, ...]:
+    ranked.sort(key=lambda pair: pair[0])
+    return tuple(sym for _, sym in ranked)
 
 
 def solve(control: clingo.Control, beliefs: BeliefReader | None = None,
@@ -123,8 +125,10 @@ class ModelReader:
         if beliefs is not None:
             return self._read(list(symbols), beliefs)
         values = getattr(symbols, "_p_symbols", None)
+        if values is None:  # symbols of any kind, read once (an iterator reads only once)
+            symbols = list(symbols)
         # one model's atoms come in one order (another order is only a miss)
-        key: tuple[object, ...] = tuple(values) if values is not None else tuple(symbols)
+        key: tuple[object, ...] = tuple(values if values is not None else symbols)
         deliberation = self._memo.get(key)
         if deliberation is None:
             if len(self._memo) >= self.MEMO:
