@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from bdi.executive.sensorial import SensorialConfig
+from bdi.executive.sensorial import LEAGUE_SENSORIAL, SensorialConfig
 from bdi.executive.tracker import ObjectTracker, TrackerConfig
 from bdi.match import Match, MatchOptions
 from soccersim import BLUE
@@ -50,6 +50,33 @@ def test_a_ball_that_is_hit_is_followed_within_a_few_frames() -> None:
         if frame == 45:
             assert abs(track.vx - 1.0) < 0.15, "half a second after the hit"
     assert abs(track.vx - 1.0) < 0.05
+
+
+SSL = LEAGUE_SENSORIAL["ssl-b"].tracker
+
+
+@pytest.mark.parametrize("speed, angle", [(6.5, 0.0), (4.0, 2.0), (2.0, -1.0)])
+def test_a_kicked_ball_is_followed_within_a_few_frames(speed: float, angle: float) -> None:
+    """SSL-Vision at 60 fps (2 mm of noise): a ball kicked from rest jumps out of the
+    filter's gate; the track starts again where the ball is, moving as its last two
+    detections say, and follows it as it slides (3 m/s^2 in ssl-b) and rolls."""
+    rng, tracker = camera(5), ObjectTracker(SSL)
+    x = y = 0.0
+    v = 0.0
+    for frame in range(60):
+        t = frame / 60.0
+        if frame == 20:
+            v = speed
+        elif frame > 20:
+            v = max(0.0, v - (3.0 if v > 0.64 * speed else 0.26) / 60.0)
+        x += v * math.cos(angle) / 60.0
+        y += v * math.sin(angle) / 60.0
+        track = tracker.observe("ball", t, x + rng.normal(0, 0.002), y + rng.normal(0, 0.002),
+                                ball=True)
+        if frame >= 25:  # within five frames of the kick (83 ms), and from then on
+            assert math.hypot(track.vx - v * math.cos(angle),
+                              track.vy - v * math.sin(angle)) < 0.35, (frame, track, v)
+    assert tracker.resets == 1
 
 
 @pytest.mark.parametrize("offset", [0.3, 1.0])

@@ -27,7 +27,7 @@ from soccersim.packets import VisionPacket
 
 from .geometry import FieldGeometry
 from .names import Key, robot_name
-from .tracker import ObjectTracker, TrackerConfig
+from .tracker import SSL_TRACKER, ObjectTracker, TrackerConfig
 
 F = clingo.Function
 
@@ -59,7 +59,7 @@ class SensorialConfig:
 LEAGUE_SENSORIAL: dict[str, SensorialConfig] = {
     "paper": SensorialConfig(),
     "ssl-b": SensorialConfig(possession_bearing=0.6, near=0.5, mid=1.5, moving_speed=0.3,
-                             blocking_distance=0.2, tracker=TrackerConfig()),
+                             blocking_distance=0.2, tracker=SSL_TRACKER),
 }
 
 

@@ -7,8 +7,10 @@ constant-velocity Kalman filter over (x, y, vx, vy), with white-noise accelerati
 process noise, and a second one over (theta, omega) for a robot's orientation. A detection
 whose innovation is improbable (its squared Mahalanobis distance beyond the chi-square gate) is
 rejected as an outlier (a reflection, a robot's marker read as the ball, another object);
-``reset_after`` rejections in a row mean the object really is elsewhere (the referee moved it,
-or the estimate drifted while it was hidden), and the filter starts again from the detection.
+``reset_after`` rejections in a row mean the object really is elsewhere or moves otherwise (the
+referee moved it, it was kicked, or the estimate drifted while it was hidden), and the filter
+starts again from the detection, moving as the last two rejected detections say (a kicked ball
+is followed from its first frames, not from rest).
 
 Time is the packets' own timestamps (simulated or the camera's), never the wall clock, so a
 tracked match is as deterministic as an untracked one.
@@ -42,6 +44,13 @@ class TrackerConfig:
     reset_after: int = 3  # rejected detections in a row that restart the track there
 
 
+#: SSL-Vision's camera (2 mm, 0.01 rad: the ssl-b league's vision, sim/soccersim/leagues.py)
+#: and the league's objects: a ball that slides at 3 m/s^2 after a kick, robots that
+#: accelerate at 3.5 m/s^2 and turn at up to 40 rad/s^2 (specs/world.md)
+SSL_TRACKER = TrackerConfig(position_noise=0.002, angle_noise=0.01, ball_acceleration=2.0,
+                            robot_acceleration=4.0, angular_acceleration=40.0)
+
+
 @dataclass
 class _LinearTrack:
     """A constant-velocity Kalman filter over n coordinates and their rates: the state is
@@ -57,6 +66,8 @@ class _LinearTrack:
     time: float  # of the last detection taken
     noise: float  # the measurement's standard deviation
     rejected: int = 0  # detections rejected since the last one taken
+    #: the newest rejected detection and its time: with the next one, how the object moves
+    outlier: tuple[list[float], float] | None = None
 
     @classmethod
     def start(cls, position: list[float], time: float, noise: float, rate: float,
@@ -64,6 +75,21 @@ class _LinearTrack:
         """A new track at ``position``, at rest, its rates unknown to about ``rate``."""
         return cls([*position, *([0.0] * len(position))], noise ** 2, 0.0, rate ** 2, time,
                    noise)
+
+    @classmethod
+    def between(cls, earlier: list[float], earlier_time: float, position: list[float],
+                time: float, noise: float, rate: float, wrap: bool) -> _LinearTrack:
+        """A new track at ``position``, moving as two detections ``time - earlier_time``
+        apart say: the rate is their difference over the interval, known to the variance the
+        two detections' noise gives it, and no better than to about ``rate`` (the object
+        may have been hit between them)."""
+        dt = time - earlier_time
+        delta = [p - e for p, e in zip(position, earlier, strict=True)]
+        if wrap:
+            delta = [wrap_angle(d) for d in delta]
+        n2 = noise ** 2
+        return cls([*position, *(d / dt for d in delta)], n2, n2 / dt,
+                   max(2 * n2 / dt ** 2, rate ** 2), time, noise)
 
     def predict(self, time: float, acceleration: float) -> None:
         dt = time - self.time
@@ -102,6 +128,7 @@ class _LinearTrack:
         self.pv = pv - kp * pv
         self.vv = self.vv - kv * pv
         self.rejected = 0
+        self.outlier = None
 
 
 @dataclass(frozen=True)
@@ -200,4 +227,11 @@ class ObjectTracker:
         track.rejected += 1
         if track.rejected >= self.config.reset_after:
             self.resets += 1
-            tracks[key] = _LinearTrack.start(z, time, noise, rate)
+            last = track.outlier
+            if last is not None and time > last[1]:
+                tracks[key] = _LinearTrack.between(last[0], last[1], z, time, noise, rate,
+                                                   wrap)
+            else:
+                tracks[key] = _LinearTrack.start(z, time, noise, rate)
+            return
+        track.outlier = (z, time)

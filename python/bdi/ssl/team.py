@@ -40,7 +40,7 @@ from ..executive.geometry import FieldGeometry
 from ..executive.omni_plans import OMNI_PLAN_TYPES
 from ..executive.pacing import CommandPacer
 from ..executive.sensorial import LEAGUE_SENSORIAL, TeamView
-from ..executive.tracker import TrackerConfig
+from ..executive.tracker import SSL_TRACKER
 from ..latency import summarize
 from ..match.loop import FrameReport, compile_roles
 from ..match.teams import team_roles
@@ -124,7 +124,7 @@ class TeamClient:
         compiled = compile_roles(roles, o.league, o.ground_limit)
         sensorial = LEAGUE_SENSORIAL[o.league]
         if sensorial.tracker is None:  # SSL-Vision gives no velocities, whatever the league
-            sensorial = replace(sensorial, tracker=TrackerConfig())
+            sensorial = replace(sensorial, tracker=SSL_TRACKER)
         self.view = TeamView(o.color, self.config.field, o.players, sensorial)
         seconds = (o.budget_ms / 1000.0) if o.budget_ms else self.config.frame_time
         self.watchdog = SolveWatchdog()
