@@ -9,6 +9,7 @@ import statistics
 
 import pytest
 
+from bdi import paths
 from bdi.executive.sensorial import LEAGUE_SENSORIAL, TeamView
 from bdi.match import Match, MatchOptions
 from bdi.match.summary import summary_text
@@ -92,3 +93,29 @@ def test_the_tracker_gives_a_rolling_balls_velocity_within_a_tenth(speed: float)
             true = sim.world.ball.velocity
             errors.append(math.hypot(seen.velocity.x - true.x, seen.velocity.y - true.y))
     assert max(errors) < 0.1 and statistics.median(errors) < 0.05
+
+
+KEEPER = str(paths.ROOT / "tests" / "fixtures" / "teams" / "paper-keeper")
+STATUES = str(paths.ROOT / "tests" / "fixtures" / "teams" / "statues")
+
+
+@pytest.mark.parametrize("side, speed", [(1.0, 5.9), (-1.0, 5.9), (1.0, 4.0), (-1.0, 3.0)])
+def test_the_keeper_sends_back_a_ball_kicked_along_its_goal_line(side: float,
+                                                                  speed: float) -> None:
+    """A ball kicked from a corner along the goal line, aimed inside the far post: the
+    keeper meets it at the near post with its front (met with its round side, the ball
+    turned into the goal)."""
+    m = ssl_match(blue=KEEPER, yellow=STATUES, seed=1)
+    referee = m.sim.referee
+    assert isinstance(referee, SslReferee)
+    while referee.state.kind != "running":
+        m.step()
+    start = (-4.30, side * 2.80)
+    aim = (-4.5, -side * 0.38)
+    dx, dy = aim[0] - start[0], aim[1] - start[1]
+    norm = math.hypot(dx, dy)
+    m.place_ball(*start, speed * dx / norm, speed * dy / norm)
+    for _ in range(90):  # 1.5 s
+        report = m.step()
+        assert not any(e.kind == "goal" for e in report.events), "the keeper let it in"
+    m.close()

@@ -400,6 +400,8 @@ class Guard(OmniPlan):
 
     timeout = float("inf")
     LINE = 0.12  # m in front of the goal line
+    ACROSS = 0.25  # m: a ball across the mouth whose path passes nearer the line than LINE + this
+    DEEPEST = 0.05  # m in front of the goal line: the keeper's centre no deeper
 
     def act(self, me: Seen) -> tuple[OmniCommand, Status]:
         geo = self.context.view.geometry
@@ -418,8 +420,20 @@ class Guard(OmniPlan):
             command, _ = mover.kick(ball.point, Vec2d(0.0, side * field.half_width * 0.7),
                                     4.5, chip=True)
             return command, Status.RUNNING
-        if ball.velocity.x < -0.3 and ball.point.x > x:  # a shot: where it will cross
-            y = ball.point.y + ball.velocity.y * (x - ball.point.x) / ball.velocity.x
+        v = ball.velocity
+        if abs(v.y) > 1.0 and abs(v.y) > 2.0 * abs(v.x) and v.y * ball.point.y < 0 and \
+                abs(ball.point.y) > half:
+            # a ball coming across the mouth from the side (a shot from a corner, along the
+            # line): met at the near post with its path through the keeper's centre, so that
+            # the flat front sends it back the way it came; met off centre, the round side
+            # turned it into the goal
+            post = math.copysign(half, ball.point.y)
+            path = ball.point.x + v.x * (post - ball.point.y) / v.y
+            if path < x + self.ACROSS:
+                target = Vec2d(max(geo.own_goal().x + self.DEEPEST, path), post)
+                return mover.toward(target, (ball.point - me.point).angle, 3.0), Status.RUNNING
+        if v.x < -0.3 and ball.point.x > x:  # a shot: where it will cross
+            y = ball.point.y + v.y * (x - ball.point.x) / v.x
         else:
             y = ball.point.y * 0.5
         target = Vec2d(x, max(-half, min(half, y)))
