@@ -302,13 +302,13 @@ class Shoot(KickPlan):
     def aim(self, me: Seen, ball: Seen) -> Vec2d | None:
         geo = self.context.view.geometry
         goal = geo.their_goal()
-        half = geo.field.goal_width / 2 - 0.12
+        half = geo.field.goal_width / 2 - 0.08
         keeper = self.context.nearest_opponent(goal, 1.2)
         side = 1.0 if keeper is None or keeper.y <= 0 else -1.0
         return Vec2d(goal.x, side * half)
 
     def speed(self, ball: Seen, aim: Vec2d) -> float:
-        return 6.0
+        return 6.4
 
 
 class Kick(KickPlan):
