@@ -45,8 +45,10 @@ class TrackerConfig:
 
 
 #: SSL-Vision's camera (2 mm, 0.01 rad: the ssl-b league's vision, sim/soccersim/leagues.py)
-#: and the league's objects: a ball that slides at 3 m/s^2 after a kick, robots that
-#: accelerate at 3.5 m/s^2 and turn at up to 40 rad/s^2 (specs/world.md)
+#: and the league's objects (specs/world.md): robots that accelerate at 3.5 m/s^2 and turn at
+#: up to 40 rad/s^2; a ball kicked at up to 6.5 m/s that slides at 3 m/s^2, then rolls. The
+#: gate's resets follow a kick; between them 2 m/s^2 keeps up with the slide and leaves a
+#: rolling ball's velocity within 0.1 m/s (4 m/s^2 did not, tests/test_ssl_agents.py)
 SSL_TRACKER = TrackerConfig(position_noise=0.002, angle_noise=0.01, ball_acceleration=2.0,
                             robot_acceleration=4.0, angular_acceleration=40.0)
 
