@@ -4,6 +4,7 @@ and determinism (seeded)."""
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 import pytest
@@ -101,6 +102,52 @@ def test_a_robot_at_full_drive_pushes_another_as_motors_do(name, pushed, pusher_
     blue, yellow = (sim.world.robots[(team, 0)].state().pose for team in (BLUE, YELLOW))
     assert pusher_x[0] < blue.x < pusher_x[1], blue
     assert pushed_x[0] < yellow.x < pushed_x[1], yellow
+
+
+@dataclass
+class _Contact:
+    """What the world's collision callbacks read of a pymunk arbiter: the two shapes."""
+
+    shapes: tuple[object, ...]
+
+
+LAST_TOUCHES = [
+    # (contacts as (robot, "begin" | "end"), the last touch after them)
+    ("one touch", [("b1", "begin")], "b1"),
+    ("it left the ball", [("b1", "begin"), ("b1", "end")], "b1"),
+    ("a later touch", [("b1", "begin"), ("y0", "begin")], "y0"),
+    # the press: the keeper's contact began later, the presser pushed the ball on past it
+    ("pushed on past", [("b1", "begin"), ("y0", "begin"), ("y0", "end")], "b1"),
+    ("both left, the presser last",
+     [("b1", "begin"), ("y0", "begin"), ("y0", "end"), ("b1", "end")], "b1"),
+    ("both left, the keeper last",
+     [("b1", "begin"), ("y0", "begin"), ("b1", "end"), ("y0", "end")], "y0"),
+    ("two shapes of one robot", [("b1", "begin"), ("y0", "begin"), ("y0", "begin"),
+                                 ("y0", "end")], "y0"),
+    ("three, the latest left", [("b1", "begin"), ("b2", "begin"), ("y0", "begin"),
+                                ("y0", "end")], "b2"),
+]
+
+
+@pytest.mark.parametrize(("name", "contacts", "last"), LAST_TOUCHES,
+                         ids=[c[0] for c in LAST_TOUCHES])
+def test_the_last_touch_is_the_robot_last_in_contact(name, contacts, last) -> None:
+    """Of the robots touching the ball, the one whose contact began last; none touching it,
+    the one whose contact ended last (the collision callbacks, fed their arbiters)."""
+    world = Simulation(CLEAN, seed=0).world
+    shapes: dict[str, list[object]] = {}
+    for robot, what in contacts:
+        key = (BLUE if robot[0] == "b" else YELLOW, int(robot[1]))
+        mine = [s for s in world.robots[key].shapes]
+        touching = shapes.setdefault(robot, [])
+        if what == "begin":
+            shape = mine[len(touching)]
+            touching.append(shape)
+            world._ball_touched(_Contact((world.ball_shape, shape)), world.space, None)
+        else:
+            world._ball_left(_Contact((world.ball_shape, touching.pop())), world.space, None)
+    team = BLUE if last[0] == "b" else YELLOW
+    assert world.last_touch == (team, int(last[1]))
 
 
 def test_ball_rolls_and_slows_down() -> None:

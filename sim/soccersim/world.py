@@ -298,10 +298,16 @@ class World:
         self.time = 0.0
         self.steps = 0
         self.shape_owner: dict[pymunk.Shape, tuple[str, int]] = {}
-        #: the robot that touched the ball last (team, number), for the referee
+        #: the robot that touched the ball last (team, number), for the referee: of the robots
+        #: touching it now, the one whose contact began last; none touching it, the one whose
+        #: contact ended last. (A ball pressed into a keeper and pushed on past it is the
+        #: presser's, although the keeper's contact began later.)
         self.last_touch: tuple[str, int] | None = None
         #: contacts between the ball and a robot so far (a robot touching it again counts)
         self.touches = 0
+        #: the robots touching the ball now, in the order their contacts began, each with its
+        #: number of touching shapes (a chassis and its prongs touch one at a time or together)
+        self._touching: dict[tuple[str, int], int] = {}
         self._build_walls()
         self._build_ball()
         make = OmniRobot if isinstance(self.config.robot, OmniRobotConfig) else Robot
@@ -320,14 +326,30 @@ class World:
         self._roll_below: float | None = None
         #: kicks so far (flat and chip), for the statistics
         self.kicks = 0
-        self.space.on_collision(BALL_TYPE, ROBOT_TYPE, begin=self._ball_touched)
+        self.space.on_collision(BALL_TYPE, ROBOT_TYPE, begin=self._ball_touched,
+                                separate=self._ball_left)
 
     def _ball_touched(self, arbiter: pymunk.Arbiter, space: pymunk.Space, data: Any) -> None:
         for shape in arbiter.shapes:
             owner = self.shape_owner.get(shape)
             if owner is not None:
+                shapes = self._touching.pop(owner, 0)
+                self._touching[owner] = shapes + 1  # its contact is now the latest begun
                 self.last_touch = owner
                 self.touches += 1
+
+    def _ball_left(self, arbiter: pymunk.Arbiter, space: pymunk.Space, data: Any) -> None:
+        for shape in arbiter.shapes:
+            owner = self.shape_owner.get(shape)
+            if owner is None or owner not in self._touching:
+                continue
+            self._touching[owner] -= 1
+            if self._touching[owner] > 0:
+                continue
+            del self._touching[owner]
+            if owner == self.last_touch and self._touching:
+                # another robot still touches the ball: it is the last to touch it
+                self.last_touch = next(reversed(self._touching))
 
     # -- construction
     def _build_walls(self) -> None:
@@ -451,7 +473,9 @@ class World:
             self._start_sliding(speed)
         robot.kick_speed = 0.0
         robot.kick_ready_at = self.time + cfg.kick_recharge
-        self.last_touch = (robot.team, robot.number)
+        self.last_touch = key = (robot.team, robot.number)
+        if key in self._touching:  # a kick is a touch that begins now
+            self._touching[key] = self._touching.pop(key)
         self.touches += 1
         self.kicks += 1
 
@@ -505,6 +529,7 @@ class World:
     # -- placing things (referee, tests)
     def place_ball(self, x: float, y: float, vx: float = 0.0, vy: float = 0.0) -> None:
         self.last_touch = None
+        self._touching.clear()  # contacts from before are no touch of the placed ball
         if self.omni:
             self._reset_ball_phase()
         self.ball.position = (x, y)

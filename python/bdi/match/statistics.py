@@ -159,6 +159,7 @@ class StatisticsCollector:
         self.config = config
         self.stats = SoccerStatistics()
         self._touches = 0
+        self._last_touch: Robot | None = None
         #: the robot that touched the ball last, while its touch may still become a release
         self._holder: Robot | None = None
         #: a pass attempt waiting for the next robot to touch the ball
@@ -176,9 +177,11 @@ class StatisticsCollector:
         poses = {(r.team, r.number): r.pose for r in world.robots}
         if world.last_touch is not None:
             stats.possession_seconds[world.last_touch[0]] += dt
-        if world.touches != self._touches and world.last_touch is not None:
+        # a new contact, or the ball left one robot while another still touches it
+        if world.last_touch is not None and (world.touches != self._touches or
+                                             world.last_touch != self._last_touch):
             self._touched(world.last_touch)
-        self._touches = world.touches
+        self._touches, self._last_touch = world.touches, world.last_touch
         holder = self._holder
         if holder is not None and holder in poses:
             pose = poses[holder]
