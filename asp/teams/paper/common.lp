@@ -19,6 +19,12 @@ weHaveBall :- hasBall(me).
 weHaveBall :- hasBall(X), teamMate(X).
 theyHaveBall :- hasBall(X), opponent(X).
 
+% - wing/1 --------------------------------------------------------------------
+% The teammates who play up the field on a lane: shirts 4 and 5, fielded only in
+% leagues of six a side (ssl-b.lp declares them; in the paper league no rule
+% that names a wing ever applies).
+wing(t4; t5).
+
 % - ballInOurHalf/0 -----------------------------------------------------------
 ballInOurHalf :- pos(Z, _, ball), defensive(Z).
 

@@ -14,6 +14,12 @@ desire(getBall, 25) :- not weHaveBall, not lost(ball).
 desire(attack, 12) :- hasBall(me).
 desire(attack, 10) :- hasBall(X), teamMate(X).
 desire(support, 2).
+% With the ball short of their half's attacking bands and a wing waiting up the
+% field with a clear way to it: feed the wing (six a side only: t4 and t5 are
+% the wings, ssl-b.lp; a shot from this far is the keeper's; `bdi check` over the
+% paper league's percepts warns that it is never justified, as it is not there).
+desire(feed, 26) :- hasBall(me), not pos(opArea, _, me), not pos(opPenArea, _, me),
+                    wing(X), pos(opArea, _, X), not pathBlocked(X), not lost(X).
 
 % ---- Intentions (Example 6, then the team's) -----------------------------------
 intention(attack, shoot) :- hasBall(me), pos(opPenArea, _, me).
@@ -23,6 +29,7 @@ intention(attack, dribbleTo(opPenArea, Lane)) :- hasBall(me), pos(_, Lane, me).
 intention(attack, goto(Zone, Lane)) :- offensiveZone(Zone, Lane).
 intention(defend, goto(Zone, Lane)) :- defensiveZone(Zone, Lane).
 intention(score, shoot).
+intention(feed, pass(X)) :- wing(X), pos(opArea, _, X), not pathBlocked(X), not lost(X).
 #include "../chase.lp".
 intention(support, goto(opArea, center)).
 intention(commit, dribbleTo(Zone, Lane)) :- running(dribbleTo(Zone, Lane)).
