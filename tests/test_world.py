@@ -138,7 +138,7 @@ def test_the_last_touch_is_the_robot_last_in_contact(name, contacts, last) -> No
     shapes: dict[str, list[object]] = {}
     for robot, what in contacts:
         key = (BLUE if robot[0] == "b" else YELLOW, int(robot[1]))
-        mine = [s for s in world.robots[key].shapes]
+        mine = world.robots[key].shapes
         touching = shapes.setdefault(robot, [])
         if what == "begin":
             shape = mine[len(touching)]

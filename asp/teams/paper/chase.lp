@@ -8,8 +8,8 @@
 % this far is the keeper's); the pass goes on once it runs. (`bdi check` of a role
 % alone, over the paper league's percepts, warns that these two never apply: so it
 % is there; with asp/executive/ssl-b.lp beside the role they do.)
-intention(getBall, pass(X)) :- wing(X), pos(opArea, _, X), not pathBlocked(X), not lost(X),
-                               not pos(opArea, _, ball), not pos(opPenArea, _, ball).
+intention(getBall, pass(X)) :- freeWing(X), not pos(opArea, _, ball),
+                               not pos(opPenArea, _, ball).
 intention(getBall, shoot).
 intention(commit, shoot) :- running(shoot).
 intention(commit, pass(X)) :- running(pass(X)), wing(X).

@@ -25,6 +25,11 @@ theyHaveBall :- hasBall(X), opponent(X).
 % that names a wing ever applies).
 wing(t4; t5).
 
+% - freeWing/1 ----------------------------------------------------------------
+% A wing waiting in their area, seen, with a clear way to it from me: where the
+% ball goes from short of their attacking bands (chase.lp, the striker).
+freeWing(X) :- wing(X), pos(opArea, _, X), not pathBlocked(X), not lost(X).
+
 % - ballInOurHalf/0 -----------------------------------------------------------
 ballInOurHalf :- pos(Z, _, ball), defensive(Z).
 

@@ -19,7 +19,7 @@ desire(support, 2).
 % the wings, ssl-b.lp; a shot from this far is the keeper's; `bdi check` over the
 % paper league's percepts warns that it is never justified, as it is not there).
 desire(feed, 26) :- hasBall(me), not pos(opArea, _, me), not pos(opPenArea, _, me),
-                    wing(X), pos(opArea, _, X), not pathBlocked(X), not lost(X).
+                    freeWing(_).
 
 % ---- Intentions (Example 6, then the team's) -----------------------------------
 intention(attack, shoot) :- hasBall(me), pos(opPenArea, _, me).
@@ -29,7 +29,7 @@ intention(attack, dribbleTo(opPenArea, Lane)) :- hasBall(me), pos(_, Lane, me).
 intention(attack, goto(Zone, Lane)) :- offensiveZone(Zone, Lane).
 intention(defend, goto(Zone, Lane)) :- defensiveZone(Zone, Lane).
 intention(score, shoot).
-intention(feed, pass(X)) :- wing(X), pos(opArea, _, X), not pathBlocked(X), not lost(X).
+intention(feed, pass(X)) :- freeWing(X).
 #include "../chase.lp".
 intention(support, goto(opArea, center)).
 intention(commit, dribbleTo(Zone, Lane)) :- running(dribbleTo(Zone, Lane)).
