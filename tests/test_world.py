@@ -8,6 +8,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import pytest
+from pymunk import Vec2d
 
 from soccersim import BLUE, YELLOW, Simulation, arc, backward, forward, rotate_ccw, rotate_cw
 from soccersim.actions import STOP, BasicAction, wheel_speeds
@@ -106,48 +107,60 @@ def test_a_robot_at_full_drive_pushes_another_as_motors_do(name, pushed, pusher_
 
 @dataclass
 class _Contact:
-    """What the world's collision callbacks read of a pymunk arbiter: the two shapes."""
+    """What the world's collision callbacks read of a pymunk arbiter: the two shapes, and the
+    impulse the contact carried this step."""
 
     shapes: tuple[object, ...]
+    total_impulse: Vec2d
 
 
-LAST_TOUCHES = [
-    # (contacts as (robot, "begin" | "end"), the last touch after them)
-    ("one touch", [("b1", "begin")], "b1"),
-    ("it left the ball", [("b1", "begin"), ("b1", "end")], "b1"),
-    ("a later touch", [("b1", "begin"), ("y0", "begin")], "y0"),
-    # the press: the keeper's contact began later, the presser pushed the ball on past it
-    ("pushed on past", [("b1", "begin"), ("y0", "begin"), ("y0", "end")], "b1"),
-    ("both left, the presser last",
-     [("b1", "begin"), ("y0", "begin"), ("y0", "end"), ("b1", "end")], "b1"),
-    ("both left, the keeper last",
-     [("b1", "begin"), ("y0", "begin"), ("b1", "end"), ("y0", "end")], "y0"),
-    ("two shapes of one robot", [("b1", "begin"), ("y0", "begin"), ("y0", "begin"),
-                                 ("y0", "end")], "y0"),
-    ("three, the latest left", [("b1", "begin"), ("b2", "begin"), ("y0", "begin"),
-                                ("y0", "end")], "b2"),
+#: the physics steps of a table case: each robot in contact, whether its contact begins in
+#: that step, and how much its contact changes the ball's velocity (m/s)
+Steps = list[list[tuple[str, bool, float]]]
+
+LAST_TOUCHES: list[tuple[str, Steps, str, int]] = [
+    # (name, the steps, the last touch after them, the touches counted)
+    ("a push", [[("b1", True, 0.3)]], "b1", 1),
+    ("a steady push is one touch", [[("b1", True, 0.3)], [("b1", False, 0.003)],
+                                    [("b1", False, 0.003)]], "b1", 1),
+    ("a contact that moves nothing is none", [[("b1", True, 0.3)], [("y0", True, 0.0)],
+                                              [("y0", False, 0.0005)]], "b1", 1),
+    # a still keeper the ball rests against; an attacker flicks the ball past it: the
+    # keeper's contact ends last, but it never moved the ball
+    ("flicked past a still keeper", [[("y0", True, 0.0)], [("y0", False, 0.0)],
+                                     [("y0", False, 0.0), ("b1", True, 0.33)],
+                                     [("y0", False, 0.0)]], "b1", 1),
+    ("a deflection", [[("b1", True, 0.3)], [("b1", False, 0.0), ("y0", True, 0.16)]],
+     "y0", 2),
+    # the keeper's contact began later, but the presser pushed the ball on past it
+    ("pushed on past", [[("b1", True, 0.3)], [("b1", False, 0.2), ("y0", True, 0.2)],
+                        [("b1", False, 0.01), ("y0", False, 0.0)]], "b1", 2),
+    ("a squeeze: the later contact", [[("b1", True, 0.3)],
+                                      [("b1", False, 0.5), ("y0", True, 0.5)]], "y0", 2),
+    ("touching again is a new touch", [[("b1", True, 0.3)], [], [("b1", True, 0.2)]],
+     "b1", 2),
 ]
 
 
-@pytest.mark.parametrize(("name", "contacts", "last"), LAST_TOUCHES,
+@pytest.mark.parametrize(("name", "steps", "last", "touches"), LAST_TOUCHES,
                          ids=[c[0] for c in LAST_TOUCHES])
-def test_the_last_touch_is_the_robot_last_in_contact(name, contacts, last) -> None:
-    """Of the robots touching the ball, the one whose contact began last; none touching it,
-    the one whose contact ended last (the collision callbacks, fed their arbiters)."""
+def test_the_last_touch_is_the_robot_that_last_moved_the_ball(
+        name: str, steps: Steps, last: str, touches: int) -> None:
+    """A robot touches the ball in a step when its contact carries an impulse; of several, the
+    one whose contact began last (the collision callbacks, fed their arbiters, step by step)."""
     world = Simulation(CLEAN, seed=0).world
-    shapes: dict[str, list[object]] = {}
-    for robot, what in contacts:
-        key = (BLUE if robot[0] == "b" else YELLOW, int(robot[1]))
-        mine = world.robots[key].shapes
-        touching = shapes.setdefault(robot, [])
-        if what == "begin":
-            shape = mine[len(touching)]
-            touching.append(shape)
-            world._ball_touched(_Contact((world.ball_shape, shape)), world.space, None)
-        else:
-            world._ball_left(_Contact((world.ball_shape, touching.pop())), world.space, None)
+    mass = CLEAN.ball.mass
+    for contacts in steps:
+        for robot, begins, speed in contacts:
+            shape = world.robots[(BLUE if robot[0] == "b" else YELLOW, int(robot[1]))].shapes[0]
+            contact = _Contact((world.ball_shape, shape), Vec2d(speed * mass, 0.0))
+            if begins:
+                world._contact_began(contact, world.space, None)
+            world._contact_solved(contact, world.space, None)
+        world._touched()
     team = BLUE if last[0] == "b" else YELLOW
     assert world.last_touch == (team, int(last[1]))
+    assert world.touches == touches
 
 
 def test_ball_rolls_and_slows_down() -> None:

@@ -40,6 +40,10 @@ BALL_TYPE, ROBOT_TYPE, WALL_TYPE = 1, 2, 3
 ROBOT_CATEGORY = 0b10
 FLYING_BALL = pymunk.ShapeFilter(mask=pymunk.ShapeFilter.ALL_MASKS() ^ ROBOT_CATEGORY)
 GRAVITY = 9.81  # m/s^2, for a chipped ball's flight
+#: m/s: a contact whose impulse changes the ball's velocity by less than this in a physics step
+#: does not touch it (a ball resting against a still robot, or sliding off it). A robot
+#: pushing the ball steadily against its rolling resistance changes it by about 3 mm/s a step
+TOUCH_SPEED = 0.001
 
 # The property accessors of pymunk's Body, taken once: the step loop calls them for every
 # robot at every physics step, and going through pymunk's typing mixin doubles their cost.
@@ -298,16 +302,26 @@ class World:
         self.time = 0.0
         self.steps = 0
         self.shape_owner: dict[pymunk.Shape, tuple[str, int]] = {}
-        #: the robot that touched the ball last (team, number), for the referee: of the robots
-        #: touching it now, the one whose contact began last; none touching it, the one whose
-        #: contact ended last. (A ball pressed into a keeper and pushed on past it is the
-        #: presser's, although the keeper's contact began later.)
+        #: the robot that touched the ball last (team, number), for the referee. A robot
+        #: touches the ball in a physics step when its contact pushes the ball (an impulse that
+        #: changes the ball's velocity by TOUCH_SPEED or more), its kicker fires or its
+        #: dribbler holds it; of several in one step, the one whose contact began last. A
+        #: contact that carries no impulse is no touch: a still keeper the ball rests against
+        #: does not touch a ball an attacker flicks past it, although their contact ends last.
         self.last_touch: tuple[str, int] | None = None
-        #: contacts between the ball and a robot so far (a robot touching it again counts)
+        #: touches so far: a robot touching the ball that did not touch it the step before
+        #: (a kick is always a new touch)
         self.touches = 0
-        #: the robots touching the ball now, in the order their contacts began, each with its
-        #: number of touching shapes (a chassis and its prongs touch one at a time or together)
-        self._touching: dict[tuple[str, int], int] = {}
+        #: when each robot's latest contact with the ball began (a kick begins one), as a
+        #: sequence number: of several robots touching the ball in one step, the latest
+        self._began: dict[tuple[str, int], int] = {}
+        self._contacts = itertools.count()
+        #: the robots that touched the ball in this step (a contact's post-solve, a kick), and
+        #: those that touched it in the step before
+        self._pushing: set[tuple[str, int]] = set()
+        self._pushed_before: set[tuple[str, int]] = set()
+        #: the least impulse of a contact that touches the ball (N s)
+        self._touch_impulse = self.config.ball.mass * TOUCH_SPEED
         self._build_walls()
         self._build_ball()
         make = OmniRobot if isinstance(self.config.robot, OmniRobotConfig) else Robot
@@ -326,30 +340,35 @@ class World:
         self._roll_below: float | None = None
         #: kicks so far (flat and chip), for the statistics
         self.kicks = 0
-        self.space.on_collision(BALL_TYPE, ROBOT_TYPE, begin=self._ball_touched,
-                                separate=self._ball_left)
+        self.space.on_collision(BALL_TYPE, ROBOT_TYPE, begin=self._contact_began,
+                                post_solve=self._contact_solved)
 
-    def _ball_touched(self, arbiter: pymunk.Arbiter, space: pymunk.Space, data: Any) -> None:
+    def _contact_began(self, arbiter: pymunk.Arbiter, space: pymunk.Space, data: Any) -> None:
+        """A robot's shape came into contact with the ball: its contact is the latest begun."""
         for shape in arbiter.shapes:
             owner = self.shape_owner.get(shape)
             if owner is not None:
-                shapes = self._touching.pop(owner, 0)
-                self._touching[owner] = shapes + 1  # its contact is now the latest begun
-                self.last_touch = owner
-                self.touches += 1
+                self._began[owner] = next(self._contacts)
 
-    def _ball_left(self, arbiter: pymunk.Arbiter, space: pymunk.Space, data: Any) -> None:
+    def _contact_solved(self, arbiter: pymunk.Arbiter, space: pymunk.Space, data: Any) -> None:
+        """A contact was solved this step: its robot touched the ball if it pushed it."""
+        if arbiter.total_impulse.length < self._touch_impulse:
+            return
         for shape in arbiter.shapes:
             owner = self.shape_owner.get(shape)
-            if owner is None or owner not in self._touching:
-                continue
-            self._touching[owner] -= 1
-            if self._touching[owner] > 0:
-                continue
-            del self._touching[owner]
-            if owner == self.last_touch and self._touching:
-                # another robot still touches the ball: it is the last to touch it
-                self.last_touch = next(reversed(self._touching))
+            if owner is not None:
+                self._pushing.add(owner)
+
+    def _touched(self) -> None:
+        """After a physics step: who touched the ball in it (a push, a kick, the dribbler
+        holding it); the one whose contact began last is the last touch."""
+        touching = self._pushing
+        if self.holder is not None:
+            touching.add((self.holder.team, self.holder.number))
+        if touching:
+            self.last_touch = max(touching, key=lambda key: self._began.get(key, -1))
+            self.touches += len(touching - self._pushed_before)
+        self._pushed_before, self._pushing = touching, set()
 
     # -- construction
     def _build_walls(self) -> None:
@@ -430,6 +449,7 @@ class World:
         if self.omni:
             self._kick_and_dribble()
         self.space.step(dt)
+        self._touched()
         self.steps += 1
         self.time = self.steps * dt
         if self._landing_at is not None or self._roll_below is not None:
@@ -473,10 +493,10 @@ class World:
             self._start_sliding(speed)
         robot.kick_speed = 0.0
         robot.kick_ready_at = self.time + cfg.kick_recharge
-        self.last_touch = key = (robot.team, robot.number)
-        if key in self._touching:  # a kick is a touch that begins now
-            self._touching[key] = self._touching.pop(key)
-        self.touches += 1
+        key = (robot.team, robot.number)
+        self._began[key] = next(self._contacts)  # a kick is a touch that begins now
+        self._pushing.add(key)
+        self._pushed_before.discard(key)  # and a new one, even from a held ball
         self.kicks += 1
 
     def _start_sliding(self, speed: float) -> None:
@@ -529,7 +549,8 @@ class World:
     # -- placing things (referee, tests)
     def place_ball(self, x: float, y: float, vx: float = 0.0, vy: float = 0.0) -> None:
         self.last_touch = None
-        self._touching.clear()  # contacts from before are no touch of the placed ball
+        self._pushing.clear()  # contacts from before are no touch of the placed ball
+        self._pushed_before.clear()
         if self.omni:
             self._reset_ball_phase()
         self.ball.position = (x, y)

@@ -177,7 +177,7 @@ class StatisticsCollector:
         poses = {(r.team, r.number): r.pose for r in world.robots}
         if world.last_touch is not None:
             stats.possession_seconds[world.last_touch[0]] += dt
-        # a new contact, or the ball left one robot while another still touches it
+        # a new touch, or the last touch passing to another robot that touches the ball
         if world.last_touch is not None and (world.touches != self._touches or
                                              world.last_touch != self._last_touch):
             self._touched(world.last_touch)
