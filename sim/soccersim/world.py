@@ -366,7 +366,9 @@ class World:
         if self.holder is not None:
             touching.add((self.holder.team, self.holder.number))
         if touching:
-            self.last_touch = max(touching, key=lambda key: self._began.get(key, -1))
+            # the robot's key breaks a tie (two that never began a contact): a set's order
+            # follows string hashes, which differ from process to process
+            self.last_touch = max(touching, key=lambda key: (self._began.get(key, -1), key))
             self.touches += len(touching - self._pushed_before)
         self._pushed_before, self._pushing = touching, set()
 
