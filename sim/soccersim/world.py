@@ -320,8 +320,8 @@ class World:
         #: those that touched it in the step before
         self._pushing: set[tuple[str, int]] = set()
         self._pushed_before: set[tuple[str, int]] = set()
-        #: the least impulse of a contact that touches the ball (N s)
-        self._touch_impulse = self.config.ball.mass * TOUCH_SPEED
+        #: the square of the least impulse of a contact that touches the ball (N s)
+        self._touch_impulse_2 = (self.config.ball.mass * TOUCH_SPEED) ** 2
         self._build_walls()
         self._build_ball()
         make = OmniRobot if isinstance(self.config.robot, OmniRobotConfig) else Robot
@@ -351,13 +351,12 @@ class World:
                 self._began[owner] = next(self._contacts)
 
     def _contact_solved(self, arbiter: pymunk.Arbiter, space: pymunk.Space, data: Any) -> None:
-        """A contact was solved this step: its robot touched the ball if it pushed it."""
-        if arbiter.total_impulse.length < self._touch_impulse:
-            return
-        for shape in arbiter.shapes:
-            owner = self.shape_owner.get(shape)
-            if owner is not None:
-                self._pushing.add(owner)
+        """A contact was solved this step: its robot touched the ball if it pushed it. (It
+        runs for every contact of the ball at every physics step: the handler's order puts
+        the robot's shape second, and the impulse is compared squared.)"""
+        impulse = arbiter.total_impulse
+        if impulse.x * impulse.x + impulse.y * impulse.y >= self._touch_impulse_2:
+            self._pushing.add(self.shape_owner[arbiter.shapes[1]])
 
     def _touched(self) -> None:
         """After a physics step: who touched the ball in it (a push, a kick, the dribbler
