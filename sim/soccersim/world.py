@@ -550,8 +550,7 @@ class World:
     # -- placing things (referee, tests)
     def place_ball(self, x: float, y: float, vx: float = 0.0, vy: float = 0.0) -> None:
         self.last_touch = None
-        self._pushing.clear()  # contacts from before are no touch of the placed ball
-        self._pushed_before.clear()
+        self._pushed_before.clear()  # the placed ball's first touch is a new one
         if self.omni:
             self._reset_ball_phase()
         self.ball.position = (x, y)
