@@ -23,6 +23,7 @@ from bdi.sprt import (
     constrained_mle,
     elo_estimate,
     elo_to_score,
+    fewest_pairs,
     llr,
     score_to_elo,
     sprt_bounds,
@@ -346,3 +347,31 @@ def test_verdict_sequential_pairs() -> None:
     assert first_h1 is not None and 5 < first_h1 < 100
     with pytest.raises(ValueError):
         sprt_verdict(Pentanomial(1, 1, 1, 1, 1), 20.0, 0.0)
+
+
+@pytest.mark.parametrize(("bounds", "for_h1", "for_h0"), [
+    ((0.0, 20.0), 53, 50),   # fishtest's usual bounds: 53 straight double wins to accept H1
+    ((0.0, 10.0), 104, 101),
+    ((-10.0, 10.0), 52, 52),  # symmetric bounds: as many for either
+    ((0.0, 50.0), 23, 20),
+    ((0.0, 100.0), 12, 9),
+])
+def test_fewest_pairs_to_decide(bounds: tuple[float, float], for_h1: int, for_h0: int) -> None:
+    assert fewest_pairs(*bounds) == (for_h1, for_h0)
+    # the most one-sided records decide there, and not one pair sooner
+    assert sprt_verdict(Pentanomial(ww=for_h1), *bounds) == "H1"
+    assert sprt_verdict(Pentanomial(ww=for_h1 - 1), *bounds) == "open"
+    assert sprt_verdict(Pentanomial(ll=for_h0), *bounds) == "H0"
+    assert sprt_verdict(Pentanomial(ll=for_h0 - 1), *bounds) == "open"
+    # no record of fewer pairs decides: every pentanomial of for_h1 - 1 pairs, in steps
+    n = min(for_h1, for_h0) - 1
+    for ll in range(0, n + 1, max(1, n // 4)):
+        for ww in range(0, n - ll + 1, max(1, n // 4)):
+            rest = n - ll - ww
+            record = Pentanomial(ll, rest // 3, rest - 2 * (rest // 3), rest // 3, ww)
+            assert sprt_verdict(record, *bounds) == "open", record
+
+
+def test_fewest_pairs_needs_ordered_bounds() -> None:
+    with pytest.raises(ValueError):
+        fewest_pairs(20.0, 0.0)

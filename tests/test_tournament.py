@@ -163,13 +163,18 @@ def test_bad_tournament_arguments(bdi, tmp_path: Path, arguments: tuple[str, ...
     assert not (tmp_path / "t" / "results.jsonl").exists()
 
 
-def test_an_ssl_b_tournament_reports_the_referees_fouls(bdi, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+def test_an_ssl_b_tournament_reports_fouls_and_an_sprt_too_short(  # type: ignore[no-untyped-def]
+        bdi, tmp_path: Path) -> None:
     out = tmp_path / "t"
     run = bdi("tournament", "--league", "ssl-b", "--blue", "paper", "--yellow", "baseline",
               "--pairs", "1", "--halves", "1", "--half-seconds", "4", "--workers", "0",
-              "--out", str(out))
+              "--sprt", "0,20", "--out", str(out))
     assert run.code == 0, run.err
     assert "ssl-b league" in run.out and "6 players a side" in run.out
+    # one pair cannot decide an SPRT of these bounds: said before it is played, and after
+    assert "decides no sooner than 53 pairs for H1 and 50 for H0" in run.err
+    assert "still open after 1 pairs (with these bounds no record decides sooner than 53 " \
+        "pairs for H1, 50 for H0)" in run.out
     assert "Fouls per match: paper" in run.out
     lines = [json.loads(line) for line in (out / "results.jsonl").read_text().splitlines()]
     assert len(lines) == 2 and all(set(line["fouls"]) == {"blue", "yellow"} for line in lines)

@@ -40,6 +40,7 @@ from .match.loop import DEFAULT_CONFLICTS
 from .match.teams import team_roles
 from .match.trace import cycle_json
 from .progress import shown
+from .sprt import fewest_pairs
 from .tools.check import check_agent
 from .tools.check import json_report as check_json
 from .tools.check import text_report as check_text
@@ -329,6 +330,13 @@ def cmd_tournament(args: argparse.Namespace) -> int:
         league=args.league, pairs=args.pairs or (1000 if args.sprt else 20),
         first_seed=args.first_seed, halves=args.halves, half_seconds=args.half_seconds,
         players=args.players, faults=faults, sprt=args.sprt)
+    if spec.sprt is not None:
+        for_h1, for_h0 = fewest_pairs(*spec.sprt, spec.alpha, spec.beta)
+        if spec.pairs < min(for_h1, for_h0):
+            print(f"bdi tournament: warning: an SPRT with --sprt {args.sprt[0]:g},"
+                  f"{args.sprt[1]:g} decides no sooner than {for_h1} pairs for H1 and "
+                  f"{for_h0} for H0, however one-sided the results: {spec.pairs} pairs end "
+                  "open (wider bounds decide sooner)", file=sys.stderr)
     for team in (args.blue, args.yellow):  # every role compiles: a bad team fails here, once
         for role in team_roles(team, args.players):
             compile_agent([str(role)])

@@ -12,7 +12,7 @@ All functions are pure: no I/O, no global state, standard library only.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from statistics import NormalDist
 from typing import ClassVar
@@ -265,3 +265,37 @@ def sprt_verdict(
     if value <= lower:
         return "H0"
     return "open"
+
+
+def fewest_pairs(
+    elo0: float, elo1: float, alpha: float = 0.05, beta: float = 0.05
+) -> tuple[int, int]:
+    """The fewest pairs after which the test can decide: (for H1, for H0).
+
+    The LLR of a pair is bounded: even a team that wins every pair twice gains only about
+    log(s1 / s0) a pair (the regularised empty cells leave the constrained MLEs room to put
+    the rest of their mass on the lowest score), so with elo0 0 and elo1 20 no record
+    accepts H1 before 53 pairs, however one-sided. The first count is the fewest pairs of a
+    record of double wins whose LLR reaches the upper bound, the second the fewest of double
+    losses reaching the lower one (the LLR of such a record grows with its length, so a
+    binary search finds them). Requires elo0 < elo1.
+    """
+    if not elo0 < elo1:
+        raise ValueError(f"need elo0 < elo1, got {elo0}, {elo1}")
+    lower, upper = sprt_bounds(alpha, beta)
+
+    def first(decides: Callable[[int], bool]) -> int:
+        high = 1
+        while not decides(high):
+            high *= 2
+        low = high // 2  # decides(low) is false, or low is 0
+        while high - low > 1:
+            mid = (low + high) // 2
+            if decides(mid):
+                high = mid
+            else:
+                low = mid
+        return high
+
+    return (first(lambda n: llr(Pentanomial(ww=n), elo0, elo1) >= upper),
+            first(lambda n: llr(Pentanomial(ll=n), elo0, elo1) <= lower))

@@ -8,6 +8,7 @@ import math
 from pathlib import Path
 from typing import Any
 
+from ..sprt import fewest_pairs
 from .results import Standing, finite
 from .runner import Tournament, signed
 
@@ -23,7 +24,13 @@ def verdict_text(current: Standing) -> str:
         what = f"H0: {spec.a.name} is not stronger by {elo1:g} Elo (rather by {elo0:g} or less)"
     else:
         what = "still open"
-    return f"{what} after {len(current.pairs)} pairs"
+    n = len(current.pairs)
+    text = f"{what} after {n} pairs"
+    for_h1, for_h0 = fewest_pairs(elo0, elo1, spec.alpha, spec.beta)
+    if current.verdict == "open" and n < max(for_h1, for_h0):
+        text += (f" (with these bounds no record decides sooner than {for_h1} pairs for H1, "
+                 f"{for_h0} for H0)")
+    return text
 
 
 def summary_text(tournament: Tournament) -> str:
