@@ -331,10 +331,11 @@ def cmd_tournament(args: argparse.Namespace) -> int:
         first_seed=args.first_seed, halves=args.halves, half_seconds=args.half_seconds,
         players=args.players, faults=faults, sprt=args.sprt)
     if spec.sprt is not None:
-        for_h1, for_h0 = fewest_pairs(*spec.sprt, spec.alpha, spec.beta)
+        elo0, elo1 = spec.sprt
+        for_h1, for_h0 = fewest_pairs(elo0, elo1, spec.alpha, spec.beta)
         if spec.pairs < min(for_h1, for_h0):
-            print(f"bdi tournament: warning: an SPRT with --sprt {args.sprt[0]:g},"
-                  f"{args.sprt[1]:g} decides no sooner than {for_h1} pairs for H1 and "
+            print(f"bdi tournament: warning: an SPRT with --sprt {elo0:g},{elo1:g} decides "
+                  f"no sooner than {for_h1} pairs for H1 and "
                   f"{for_h0} for H0, however one-sided the results: {spec.pairs} pairs end "
                   "open (wider bounds decide sooner)", file=sys.stderr)
     for team in (args.blue, args.yellow):  # every role compiles: a bad team fails here, once

@@ -26,10 +26,11 @@ def verdict_text(current: Standing) -> str:
         what = "still open"
     n = len(current.pairs)
     text = f"{what} after {n} pairs"
-    for_h1, for_h0 = fewest_pairs(elo0, elo1, spec.alpha, spec.beta)
-    if current.verdict == "open" and n < max(for_h1, for_h0):
-        text += (f" (with these bounds no record decides sooner than {for_h1} pairs for H1, "
-                 f"{for_h0} for H0)")
+    if current.verdict == "open":
+        for_h1, for_h0 = fewest_pairs(elo0, elo1, spec.alpha, spec.beta)
+        if n < max(for_h1, for_h0):
+            text += (f" (with these bounds no record decides sooner than {for_h1} pairs for "
+                     f"H1, {for_h0} for H0)")
     return text
 
 
