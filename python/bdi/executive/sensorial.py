@@ -89,14 +89,19 @@ class Seen:
     stale: bool
 
 
+#: an atom that names one robot: its predicate, the robot, the arguments before and after the
+#: robot's name (ballDist(R, near) is ("ballDist", R, (), ("near",)))
+NamedAtom = tuple[str, Key, tuple[str, ...], tuple[str, ...]]
+
+
 @dataclass(frozen=True)
 class PerceptFrame:
     """The part of a frame's percepts that is the same for every agent of a team: atoms that
-    name no robot, atoms that name one (predicate, robot, the arguments before and after its
-    name), and the seen points (x, y) of the robots, the ball and the goal the team attacks."""
+    name no robot, atoms that name one (as numbers of the team's ``NamedAtom`` table), and the
+    seen points (x, y) of the robots, the ball and the goal the team attacks."""
 
     unnamed: tuple[clingo.Symbol, ...]
-    named: tuple[tuple[str, Key, tuple[str, ...], tuple[str, ...]], ...]
+    named: tuple[int, ...]
     points: dict[Key, tuple[float, float]]
     ball: tuple[float, float] | None
     their_goal: tuple[float, float]
@@ -117,6 +122,13 @@ class TeamView:
         self.robots: dict[Key, Estimate] = {}
         self.now = 0.0
         self._names: dict[tuple[Key, int], str] = {}
+        #: every atom naming a robot that a frame of this team has held, numbered as it came
+        #: (a frame lists them by number) ...
+        self._named_numbers: dict[NamedAtom, int] = {}
+        self._named_atoms: list[NamedAtom] = []
+        #: ... and each agent's symbol for them, by shirt number and then atom number: made
+        #: once per agent and atom, not once per frame
+        self._named_symbols: dict[int, dict[int, clingo.Symbol]] = {}
         #: what every agent of the team sees this frame, made once per frame
         self._frame: tuple[Seen | None, dict[Key, Seen | None]] | None = None
         #: what every agent of the team perceives alike this frame, made once per frame
@@ -212,25 +224,27 @@ class TeamView:
         """The sensed atoms of the agent with shirt number ``me`` (asp/executive/sensorial.lp)."""
         frame = self._percept_frame()
         atoms = list(frame.unnamed)
-        name = self.name
-        for predicate, key, before, after in frame.named:
-            atoms.append(atom(predicate, *before, name(key, me), *after))
+        symbols = self._named_symbols.setdefault(me, {})
+        for number in frame.named:
+            symbol = symbols.get(number)
+            if symbol is None:
+                predicate, key, before, after = self._named_atoms[number]
+                symbol = symbols[number] = atom(predicate, *before, self.name(key, me), *after)
+            atoms.append(symbol)
         # the straight ways from me
         mine = (self.team, me)
         start = frame.points.get(mine)
         if start is not None:
-            margin = self.config.blocking_distance
             targets: list[tuple[str, tuple[float, float], Key | None]] = [
                 ("goal", frame.their_goal, None)]
             if frame.ball is not None:
                 targets.append(("ball", frame.ball, None))
             for key, point in frame.points.items():
                 if key[0] == self.team and key != mine:
-                    targets.append((name(key, me), point, key))
-            for target, end, target_key in targets:
-                others = [p for k, p in frame.points.items() if k != mine and k != target_key]
-                if blocked(start, end, others, margin):
-                    atoms.append(atom("pathBlocked", target))
+                    targets.append((self.name(key, me), point, key))
+            atoms.extend(atom("pathBlocked", target) for target in
+                         blocked_ways(start, mine, targets, frame.points,
+                                      self.config.blocking_distance))
         atoms.append(atom("losing" if ours < theirs else "winning" if ours > theirs else "tied"))
         if self.game_state is not None:
             atoms.append(atom("gameState", self.game_state))
@@ -246,7 +260,7 @@ class TeamView:
         zone, lane = geo.zone, geo.lane
         ball, robots = self.seen_all()
         unnamed: list[clingo.Symbol] = []
-        named: list[tuple[str, Key, tuple[str, ...], tuple[str, ...]]] = []
+        named: list[NamedAtom] = []
         # where everything is, or that it is stale or lost
         if ball is None:
             unnamed.append(atom("lost", "ball"))
@@ -285,8 +299,13 @@ class TeamView:
                     mate = min(mates, key=lambda k: (mates[k], k))
                     named.append(("closestMate", mate, (), ()))
         goal = geo.their_goal()
+        numbers = self._named_numbers
+        for entry in named:
+            if entry not in numbers:
+                numbers[entry] = len(self._named_atoms)
+                self._named_atoms.append(entry)
         self._percept = PerceptFrame(
-            tuple(unnamed), tuple(named), points,
+            tuple(unnamed), tuple(numbers[entry] for entry in named), points,
             None if ball is None else (ball.point.x, ball.point.y), (goal.x, goal.y))
         return self._percept
 
@@ -312,21 +331,29 @@ class TeamView:
         return min(holders)[1] if holders else None
 
 
-def blocked(start: tuple[float, float], end: tuple[float, float],
-            others: Iterable[tuple[float, float]], margin: float) -> bool:
-    """Whether some point lies within ``margin`` of the segment start-end, between its ends
-    (ignoring the last ``margin`` before the end: the target itself stands there). Plain
-    (x, y) floats: it runs for every way of every robot, every frame."""
+def blocked_ways(start: tuple[float, float], mine: Key,
+                 targets: Iterable[tuple[str, tuple[float, float], Key | None]],
+                 points: dict[Key, tuple[float, float]], margin: float) -> list[str]:
+    """The targets (name, end, and the robot at the end if one is) whose straight way from
+    ``start`` (robot ``mine``'s place) some other robot blocks: a robot's centre within
+    ``margin`` of the way, between its ends (ignoring the last ``margin`` before the end: the
+    target itself stands there). Plain (x, y) floats: it runs for every way of every robot,
+    every frame, so the other robots are taken relative to ``start`` once, not once a way."""
     sx, sy = start
-    wx, wy = end[0] - sx, end[1] - sy
-    length = math.hypot(wx, wy)
-    if length < 1e-6:
-        return False
-    ux, uy = wx / length, wy / length
-    limit = length - margin
-    for px, py in others:
-        rx, ry = px - sx, py - sy
-        along = rx * ux + ry * uy
-        if 0.0 < along < limit and abs(ux * ry - uy * rx) < margin:
-            return True
-    return False
+    others = [(key, px - sx, py - sy) for key, (px, py) in points.items() if key != mine]
+    ways: list[str] = []
+    for name, (ex, ey), end_key in targets:
+        wx, wy = ex - sx, ey - sy
+        length = math.hypot(wx, wy)
+        if length < 1e-6:
+            continue
+        ux, uy = wx / length, wy / length
+        limit = length - margin
+        for key, rx, ry in others:
+            if key == end_key:
+                continue
+            along = rx * ux + ry * uy
+            if 0.0 < along < limit and abs(ux * ry - uy * rx) < margin:
+                ways.append(name)
+                break
+    return ways
