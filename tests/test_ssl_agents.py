@@ -119,3 +119,32 @@ def test_the_keeper_sends_back_a_ball_kicked_along_its_goal_line(side: float,
         report = m.step()
         assert not any(e.kind == "goal" for e in report.events), "the keeper let it in"
     m.close()
+
+
+@pytest.mark.parametrize("where, at", [
+    ("in the goal", (-4.59, 0.41)),
+    ("at the mouth, past the line", (-4.45, 0.29)),
+    ("beside the goal's frame, against the boundary", (-4.71, -0.61)),
+])
+def test_a_field_player_beyond_our_goal_line_gets_out_to_a_ball_in_the_corner(
+        where: str, at: tuple[float, float]) -> None:
+    """A defender that followed the ball over the goal line heads for a ball in the corner
+    across the goal: it comes out in front of the line first (driving straight at the ball,
+    it stayed pinned against the goal's frame, a match of 2026-12-21 15 times)."""
+    m = ssl_match(blue="paper", yellow=STATUES, seed=1)
+    referee = m.sim.referee
+    assert isinstance(referee, SslReferee)
+    while referee.state.kind != "running":
+        m.step()
+    m.place(BLUE, 3, *at, math.pi)
+    for n in (1, 2, 4, 5):  # the others far up the field, so that shirt 3 is the nearest
+        m.place(BLUE, n, 3.0, 1.5 * n - 4.5, math.pi)
+    m.place_ball(-4.30, 2.80)
+    for _ in range(240):  # 4 s
+        m.step()
+    robot = m.sim.world.robots[(BLUE, 3)].body.position
+    ball = m.sim.world.ball.position
+    moved = (ball - (-4.30, 2.80)).length
+    assert robot.x > -SSL.field.half_length + 0.09 and moved > 0.5, \
+        f"{where}: shirt 3 at ({robot.x:.2f}, {robot.y:.2f}), the ball moved {moved:.2f} m"
+    m.close()

@@ -18,6 +18,7 @@ import clingo
 from pymunk import Vec2d
 
 from soccersim.actions import OMNI_STOP, OmniCommand
+from soccersim.config import FieldConfig
 from soccersim.frame import wrap_angle
 
 from .geometry import LANES, ZONES, unit
@@ -25,6 +26,7 @@ from .plans import Context, Plan, PlanFactory, Status, _name
 from .sensorial import Seen
 
 FRONT = 0.0965  # m from a robot's centre to the centre of a ball touching its front
+ROBOT = 0.09  # m: a robot's radius (the rules' 180 mm diameter)
 CRUISE = 2.0  # m/s
 BRAKE = 2.5  # m/s^2: the speed profile slows down to arrive at rest
 TURN_GAIN, TURN_MAX = 6.0, 6.0  # rad/s per rad of heading error; the most it turns at
@@ -74,6 +76,7 @@ class Mover:
             target = _out_of_defence_areas(target, view.geometry.field.half_length,
                                            view.geometry.field.penalty_depth,
                                            view.geometry.field.penalty_width / 2)
+            target = _out_of_goals(me.point, target, field)
         offset = target - me.point
         distance = offset.length
         u = unit(offset)
@@ -224,6 +227,23 @@ def _out_of_defence_areas(point: Vec2d, half_length: float, depth: float,
     if abs(point.x) > inner and abs(point.y) < half_width + margin:
         return Vec2d(math.copysign(inner, point.x), point.y)
     return point
+
+
+def _out_of_goals(me: Vec2d, target: Vec2d, field: FieldConfig) -> Vec2d:
+    """Where a field player heads for ``target`` from beyond a goal line: straight out in
+    front of the line first when it is in the goal, at its mouth, or beside its frame with
+    the target across the goal. A goal's sides and back stand behind the line, with no room
+    behind it for a robot: one that followed the ball out there and drove straight at a ball
+    across the goal stayed pinned against the frame (three of a team, minutes of a match)."""
+    front = field.half_length - ROBOT - 0.06  # a robot's body clears the goal line from here
+    span = field.goal_width / 2 + 2 * field.wall_radius + ROBOT + 0.06
+    side = 1.0 if me.x > 0 else -1.0
+    if side * me.x <= front or abs(me.y) >= span:
+        return target
+    beside = abs(me.y) >= field.goal_width / 2  # beside the frame, not in the mouth
+    if beside and target.y * math.copysign(1.0, me.y) >= span:
+        return target  # the target on this side of the goal: nothing in the way
+    return Vec2d(side * (front - 0.05), me.y)
 
 
 class OmniPlan(Plan):
