@@ -99,10 +99,11 @@ def test_two_teams_play_a_match_against_the_world_server_over_loopback_udp(
     net = Network()
     blue = start_team(net.team("paper", "blue", tmp_path / "blue"), processes)
     yellow = start_team(net.team("baseline", "yellow", tmp_path / "yellow"), processes)
-    # seed 11 scores in 30 s (a goal, then the other team's kick-off) in lock-step,
+    # seed 15 scores in 30 s (a goal, then the other team's kick-off) in lock-step,
     # which makes a network match as reproducible as a simulated one (the seed is re-picked
-    # when play changes: of seeds 0-24, 11, 15 and 20 scored with no stop foul on 2026-12-20)
-    server = subprocess.Popen(net.serve(tmp_path / "serve", 11, "--half-seconds", "30"),
+    # when play changes: of seeds 0-24, 11, 15 and 20 scored with no stop foul on 2026-12-20;
+    # since the goal-line mend of 2026-12-21, 11 no longer scores, 15 and 20 still do)
+    server = subprocess.Popen(net.serve(tmp_path / "serve", 15, "--half-seconds", "30"),
                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     processes.append(server)
     served = finish(server)
