@@ -299,13 +299,15 @@ class TeamView:
                     mate = min(mates, key=lambda k: (mates[k], k))
                     named.append(("closestMate", mate, (), ()))
         goal = geo.their_goal()
-        numbers = self._named_numbers
+        numbers, ids = self._named_numbers, []
         for entry in named:
-            if entry not in numbers:
-                numbers[entry] = len(self._named_atoms)
+            number = numbers.get(entry)
+            if number is None:
+                number = numbers[entry] = len(self._named_atoms)
                 self._named_atoms.append(entry)
+            ids.append(number)
         self._percept = PerceptFrame(
-            tuple(unnamed), tuple(numbers[entry] for entry in named), points,
+            tuple(unnamed), tuple(ids), points,
             None if ball is None else (ball.point.x, ball.point.y), (goal.x, goal.y))
         return self._percept
 
