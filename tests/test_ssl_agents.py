@@ -148,3 +148,65 @@ def test_a_field_player_beyond_our_goal_line_gets_out_to_a_ball_in_the_corner(
     assert robot.x > -SSL.field.half_length + 0.09 and moved > 0.5, \
         f"{where}: shirt 3 at ({robot.x:.2f}, {robot.y:.2f}), the ball moved {moved:.2f} m"
     m.close()
+
+
+DEFENDERS = str(paths.ROOT / "tests" / "fixtures" / "teams" / "paper-defenders")
+
+
+@pytest.mark.parametrize("at", [(-3.45, -0.5), (-3.45, 0.7), (-3.38, -0.9), (-3.3, -0.5),
+                                (-3.2, -0.5), (-3.2, 0.3)])
+def test_a_defender_coming_back_clears_a_ball_at_our_defence_areas_edge(
+        at: tuple[float, float]) -> None:
+    """A still ball just outside our defence area, the right defender 0.6 m up the field of
+    it facing our goal: within 3 s the ball is away, never over our own goal line, and not
+    touched from in the area (the referee's foul). (Driving straight for the spot
+    behind the ball, a defender knocked it toward our goal; with that spot in the area, it
+    went round the ball until an opponent shot.)"""
+    m = Match(MatchOptions(blue=DEFENDERS, yellow=STATUES, league="ssl-b", players=4, seed=1,
+                           halves=1, half_seconds=600))
+    referee = m.sim.referee
+    assert isinstance(referee, SslReferee)
+    while referee.state.kind != "running":
+        m.step()
+    x, y = at
+    m.place_ball(x, y)
+    m.place(BLUE, 3, x + 0.6, y + 0.15, math.pi)
+    m.place(BLUE, 2, x + 1.5, y - 0.8, math.pi)
+    away = False
+    for _ in range(180):  # 3 s
+        report = m.step()
+        outs = [e for e in report.events if e.kind in ("out", "goal")]
+        assert not any(e.kind == "goal" or "corner" in e.detail for e in outs), outs
+        if outs or m.sim.world.ball.position.x > -2.5:
+            away = True
+            break
+    assert away, f"the ball still at {m.sim.world.ball.position} after 3 s"
+    assert referee.fouls[BLUE]["defence_area"] == 0, "touched from in our defence area"
+    m.close()
+
+
+@pytest.mark.parametrize("at", [(-4.43, -0.66), (-4.45, 0.60), (-4.40, -0.30)])
+def test_the_keeper_gets_a_still_ball_at_its_goal_line_away(at: tuple[float, float]) -> None:
+    """A still ball in our defence area at the goal line, beside the goal or in its mouth
+    (no field player may touch it): within 2 s the keeper has it away, and never drives into
+    its goal (after the spot behind the ball beyond the line, it was pinned against the
+    goal's side for the rest of a match, 17 stuck-ball restarts)."""
+    m = Match(MatchOptions(blue=KEEPER, yellow=STATUES, league="ssl-b", players=6, seed=1,
+                           halves=1, half_seconds=600))
+    referee = m.sim.referee
+    assert isinstance(referee, SslReferee)
+    while referee.state.kind != "running":
+        m.step()
+    m.place_ball(*at)
+    field = SSL.field
+    moved = 0.0
+    for _ in range(120):  # 2 s
+        report = m.step()
+        keeper = m.sim.world.robots[(BLUE, 0)].body.position
+        assert keeper.x > -field.half_length, f"the keeper in its goal at {keeper}"
+        assert not any(e.kind == "goal" for e in report.events), "into our own goal"
+        moved = (m.sim.world.ball.position - at).length
+        if moved > 0.3 or any(e.kind == "out" for e in report.events):
+            break
+    assert moved > 0.3, f"the ball still at {m.sim.world.ball.position} after 2 s"
+    m.close()

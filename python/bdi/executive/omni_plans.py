@@ -36,6 +36,9 @@ AVOID = 0.42  # m: robots nearer than this push the path aside
 RUN_OFF = 0.2  # m beyond the lines a robot may go (the boundary wall is 0.3 m out)
 KICK_LINE = 0.04  # m off the line to the aim that still counts as behind the ball
 KICK_HEADING = 0.15  # rad off the aim that still counts as facing it
+BALL_CLEARANCE = 0.2  # m: a way to the ball's far side passing nearer than this rounds it
+AREA_MARGIN = 0.12  # m: a field player's targets keep this far out of the defence areas ...
+KICK_MARGIN = 0.06  # m: ... but its spot behind a ball to kick only this (its centre outside)
 #: game states (team-relative, the percept's gameState/1) in which the ball is not ours
 KEEP_AWAY = frozenset({"stop", "theirKickoff", "theirFreeKick"})
 
@@ -53,9 +56,10 @@ class Mover:
 
     def toward(self, target: Vec2d, heading: float, speed: float = CRUISE, *,
                kick: float = 0.0, chip: bool = False, dribble: bool = False,
-               avoid_ball: bool = False) -> OmniCommand:
+               avoid_ball: bool = False, margin: float = AREA_MARGIN) -> OmniCommand:
         """Drive to ``target`` (slowing to arrive there at rest) while turning to
-        ``heading``, round other robots (and round the ball with ``avoid_ball``)."""
+        ``heading``, round other robots (and round the ball with ``avoid_ball``); a field
+        player's target is kept ``margin`` out of the defence areas."""
         if self.state == "halt":
             return OMNI_STOP
         view, me = self.context.view, self.me
@@ -73,9 +77,8 @@ class Mover:
             speed = min(speed, STOP_SPEED)
             kick = 0.0
         if self.context.me != 0:
-            target = _out_of_defence_areas(target, view.geometry.field.half_length,
-                                           view.geometry.field.penalty_depth,
-                                           view.geometry.field.penalty_width / 2)
+            target = _out_of_defence_areas(target, field, margin)
+            target = _round_defence_areas(me.point, target, field, margin)
             target = _out_of_goals(me.point, target, field)
         offset = target - me.point
         distance = offset.length
@@ -137,6 +140,12 @@ class Mover:
         """Get behind the ball on the line from ``aim`` and drive into it with the kicker
         armed; the flag says whether it is armed this step."""
         me = self.me
+        field = self.context.view.geometry.field
+        if self.context.me != 0:  # a field player: not from in our defence area
+            aim = _kickable_aim(ball, aim, field.half_length - field.penalty_depth - KICK_MARGIN,
+                                field.penalty_width / 2 + KICK_MARGIN)
+        else:  # the goalkeeper: not from in its goal
+            aim = _kickable_aim(ball, aim, field.half_length - ROBOT - 0.01, _goal_span(field))
         u = unit(aim - ball)
         rel = me.point - ball
         along, lateral = rel.dot(u), u.cross(rel)
@@ -158,13 +167,18 @@ class Mover:
             # another robot at the ball: no time to line up, go at it with the kicker armed
             return self.toward(ball + unit(ball - me.point) * 0.2, u.angle, 1.5, kick=speed,
                                chip=chip), True
-        if not behind and abs(lateral) < 0.22:  # beside or in front: round the ball
-            side = 1.0 if lateral >= 0 else -1.0
-            waypoint = ball - u * 0.25 + Vec2d(-u.y, u.x) * (0.25 * side)
-            return self.toward(waypoint, u.angle, avoid_ball=True), False
         spot = ball - u * (FRONT + 0.06)
+        if not behind and (spot - me.point).x < 0.0 and \
+                _passes_near(me.point, spot, ball, BALL_CLEARANCE):
+            # the way to the spot behind the ball runs through it toward our own goal: round
+            # the ball, first to its side, then behind it (driving straight, a robot coming
+            # back past the ball knocked it toward our goal; one going the other way may)
+            normal = Vec2d(-u.y, u.x) * (1.0 if lateral >= 0 else -1.0)
+            waypoint = ball + normal * 0.3 if along > 0.1 else ball - u * 0.25 + normal * 0.25
+            return self.toward(waypoint, u.angle, avoid_ball=True, margin=KICK_MARGIN), False
         return self.toward(spot, u.angle, CRUISE if (spot - me.point).length > 0.4 else 1.0,
-                           avoid_ball=abs(lateral) > KICK_LINE), False
+                           avoid_ball=not behind and abs(lateral) > KICK_LINE,
+                           margin=KICK_MARGIN), False
 
 
     def _contested(self, ball: Vec2d) -> bool:
@@ -173,6 +187,14 @@ class Mover:
         mine = (view.team, self.context.me)
         return any(other is not None and key != mine and (other.point - ball).length < 0.25
                    for key, other in view.seen_all()[1].items())
+
+
+def _passes_near(start: Vec2d, end: Vec2d, point: Vec2d, distance: float) -> bool:
+    """Whether the segment from ``start`` to ``end`` passes within ``distance`` of ``point``."""
+    way = end - start
+    length2 = way.dot(way)
+    t = 0.0 if length2 < 1e-12 else max(0.0, min(1.0, (point - start).dot(way) / length2))
+    return (start + way * t - point).length < distance
 
 
 def intercept(me: Seen, ball: Seen, speed: float = CRUISE) -> Vec2d:
@@ -219,14 +241,62 @@ def _round(me: Vec2d, target: Vec2d, centre: Vec2d, radius: float) -> Vec2d:
     return centre + start.rotated(side * 0.7) * (radius + 0.1)
 
 
-def _out_of_defence_areas(point: Vec2d, half_length: float, depth: float,
-                          half_width: float) -> Vec2d:
-    """The point, moved out of both defence areas (and their margin) if it lies inside."""
-    margin = 0.12
-    inner = half_length - depth - margin
-    if abs(point.x) > inner and abs(point.y) < half_width + margin:
+def _out_of_defence_areas(point: Vec2d, field: FieldConfig, margin: float) -> Vec2d:
+    """The point, moved out of both defence areas (and ``margin`` round them) if it lies
+    inside."""
+    inner = field.half_length - field.penalty_depth - margin
+    if abs(point.x) > inner and abs(point.y) < field.penalty_width / 2 + margin:
         return Vec2d(math.copysign(inner, point.x), point.y)
     return point
+
+
+def _round_defence_areas(me: Vec2d, target: Vec2d, field: FieldConfig, margin: float,
+                         ) -> Vec2d:
+    """Where a field player heads for ``target`` without crossing a defence area (and
+    ``margin`` round it): the target, or the area's front corner on the way. Heading
+    straight for a rolling ball's meeting point behind an area took robots through it."""
+    inner = field.half_length - field.penalty_depth - margin
+    wide = field.penalty_width / 2 + margin
+    for side in (-1.0, 1.0):
+        near, far = side * me.x, side * target.x
+        if far <= inner and near <= inner:
+            continue  # both ends in front of this area
+        if near > inner and abs(me.y) < wide:
+            continue  # inside it: the target is out of it, straight there
+        # the part of the way beyond the area's front line, and where it runs across
+        t0 = 0.0 if near >= inner else (inner - near) / (far - near)
+        t1 = 1.0 if far >= inner else (inner - near) / (far - near)
+        y0, y1 = me.y + (target.y - me.y) * t0, me.y + (target.y - me.y) * t1
+        if min(y0, y1) >= wide or max(y0, y1) <= -wide:
+            continue  # beside the area all the way
+        beside = me.y if near > inner else target.y  # the corner on the side it goes round
+        return Vec2d(side * (inner - 0.05), math.copysign(wide + 0.05, beside))
+    return target
+
+
+def _kickable_aim(ball: Vec2d, aim: Vec2d, limit: float, half_span: float) -> Vec2d:
+    """The aim, turned toward the touchline just enough that the spot behind the ball to
+    kick it lies out of the place in our half a robot may not stand in (``limit`` or more
+    from the halfway line, within ``half_span`` of the long axis: our defence area, for a
+    field player; our goal, for the goalkeeper). At the edge of our area a field player
+    could not get behind a ball to kick it up the field, and went round it until an
+    opponent shot; a goalkeeper after a ball beside its goal at the line drove into the
+    goal's side. (At their area nothing turns: a shot is not given up for a kick aside.)"""
+    reach = FRONT + 0.06
+    u = unit(aim - ball)
+    spot = ball - u * reach
+    if spot.x >= -limit or abs(spot.y) >= half_span:
+        return aim
+    along = (ball.x + limit) / reach  # the kick's component up the field, at most
+    if along < -1.0:
+        return aim  # deep in the area: the goalkeeper's ball
+    across = math.copysign(math.sqrt(1.0 - along * along), u.y if abs(u.y) > 0.05 else ball.y)
+    return ball + Vec2d(along, across) * (aim - ball).length
+
+
+def _goal_span(field: FieldConfig) -> float:
+    """How far from the long axis a robot's centre clears a goal's frame."""
+    return field.goal_width / 2 + 2 * field.wall_radius + ROBOT + 0.06
 
 
 def _out_of_goals(me: Vec2d, target: Vec2d, field: FieldConfig) -> Vec2d:
@@ -236,7 +306,7 @@ def _out_of_goals(me: Vec2d, target: Vec2d, field: FieldConfig) -> Vec2d:
     behind it for a robot: one that followed the ball out there and drove straight at a ball
     across the goal stayed pinned against the frame (three of a team, minutes of a match)."""
     front = field.half_length - ROBOT - 0.06  # a robot's body clears the goal line from here
-    span = field.goal_width / 2 + 2 * field.wall_radius + ROBOT + 0.06
+    span = _goal_span(field)
     side = 1.0 if me.x > 0 else -1.0
     if side * me.x <= front or abs(me.y) >= span:
         return target
