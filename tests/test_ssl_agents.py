@@ -8,6 +8,7 @@ import math
 import statistics
 
 import pytest
+from pymunk import Vec2d
 
 from bdi import paths
 from bdi.executive.sensorial import LEAGUE_SENSORIAL, TeamView
@@ -209,4 +210,35 @@ def test_the_keeper_gets_a_still_ball_at_its_goal_line_away(at: tuple[float, flo
         if moved > 0.3 or any(e.kind == "out" for e in report.events):
             break
     assert moved > 0.3, f"the ball still at {m.sim.world.ball.position} after 2 s"
+    m.close()
+
+
+@pytest.mark.parametrize("spot_y", [2.8, -2.8])
+def test_at_their_kick_in_in_our_third_the_last_man_stands_in_the_way_to_our_goal(
+        spot_y: float) -> None:
+    """A kick-in for the zonal team at our touchline, 1.9 m from our goal line, our last
+    man (shirt 3) 4 m away on the other side of the field: when their kicker kicks, it
+    stands between the ball and our goal's middle (within 0.3 m of the line from the ball,
+    within 1.2 m of the ball), and they do not score from it. (Their kicker shot straight
+    from the line, past a keeper at its near post: four goals in one match.)"""
+    m = ssl_match(blue="paper", yellow="zonal", seed=1)
+    referee = m.sim.referee
+    assert isinstance(referee, SslReferee)
+    while referee.state.kind != "running":
+        m.step()
+    m.place_ball(-2.6, math.copysign(3.1, spot_y))
+    m.sim.world.last_touch = (BLUE, 2)  # ours last: their kick-in
+    while referee.state.kind != "free_kick":
+        m.step()
+    assert referee.state.team == YELLOW
+    while referee.state.kind == "free_kick":  # until the ball moves: their kick
+        m.step()
+    ball = m.sim.world.ball.position
+    wall = m.sim.world.robots[(BLUE, 3)].body.position
+    way = (Vec2d(-SSL.field.half_length, 0.0) - ball).normalized()
+    assert abs(way.cross(wall - ball)) < 0.3 and way.dot(wall - ball) > 0 and \
+        (wall - ball).length < 1.2, \
+        f"shirt 3 at ({wall.x:.2f}, {wall.y:.2f}), the ball at ({ball.x:.2f}, {ball.y:.2f})"
+    for _ in range(240):  # 4 s: the kick and what follows it
+        assert not any(e.kind == "goal" for e in m.step().events), "they scored from it"
     m.close()

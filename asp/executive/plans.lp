@@ -16,4 +16,4 @@ plan(dribbleTo, 2).  % carry the ball to a zone: dribbleTo(Zone, Lane)
 plan(clear, 0).      % clear the ball out of the defensive zone
 plan(shoot, 0).      % shoot at the opponent goal
 plan(guard, 0).      % the goalkeeper keeps between the ball and the goal
-plan(mark, 1).       % stand between an opponent and our goal: mark(Robot)
+plan(mark, 1).       % stand between an opponent, or the ball, and our goal: mark(Robot), mark(ball)

@@ -532,12 +532,16 @@ class Guard(OmniPlan):
 
 
 class Mark(OmniPlan):
-    """mark(Robot): stand between an opponent and our goal, 0.4 m from the opponent."""
+    """mark(Robot): stand between an opponent and our goal, 0.4 m from the opponent;
+    mark(ball): between the ball and our goal (in stop and at their restarts the rules
+    keep it farther off the ball)."""
 
     timeout = float("inf")
 
     def act(self, me: Seen) -> tuple[OmniCommand, Status]:
-        seen = self.context.seen_robot_named(_name(self.term, 0), ours=False)
+        name = _name(self.term, 0)
+        seen = self.context.ball() if name == "ball" else \
+            self.context.seen_robot_named(name, ours=False)
         if seen is None:
             return OMNI_STOP, Status.FAILED
         goal = self.context.view.geometry.own_goal()

@@ -391,12 +391,15 @@ class Guard(Plan):
 
 
 class Mark(Plan):
-    """mark(Robot): stand between an opponent and our goal, close to the opponent."""
+    """mark(Robot): stand between an opponent and our goal, close to the opponent;
+    mark(ball): between the ball and our goal, as close to it."""
 
     timeout = float("inf")
 
     def act(self, me: Seen) -> tuple[BasicAction, Status]:
-        seen = self.context.seen_robot_named(_name(self.term, 0), ours=False)
+        name = _name(self.term, 0)
+        seen = self.context.ball() if name == "ball" else \
+            self.context.seen_robot_named(name, ours=False)
         if seen is None:
             return STOP, Status.FAILED
         goal = self.context.view.geometry.own_goal()
