@@ -26,6 +26,15 @@ def ssl_match(blue: str = "paper", yellow: str = "baseline", seconds: float = 60
                               halves=1, half_seconds=seconds))
 
 
+def until_running(match: Match) -> SslReferee:
+    """Play the match to the end of its kick-off (play running); its SSL referee."""
+    referee = match.sim.referee
+    assert isinstance(referee, SslReferee)
+    while referee.state.kind != "running":
+        match.step()
+    return referee
+
+
 def distances_to_ball(match: Match) -> dict[str, float]:
     world = match.sim.world
     ball = world.ball.position
@@ -37,10 +46,7 @@ def distances_to_ball(match: Match) -> dict[str, float]:
 def test_in_stop_every_robot_keeps_half_a_metre_from_the_ball_within_two_seconds(
         blue: str, yellow: str) -> None:
     m = ssl_match(blue, yellow)
-    referee = m.sim.referee
-    assert isinstance(referee, SslReferee)
-    while referee.state.kind != "running":
-        m.step()
+    referee = until_running(m)
     # a crowd at the touch line, and the ball going out there
     for i, (team, n) in enumerate(((BLUE, 1), (BLUE, 2), (YELLOW, 1), (YELLOW, 2), (BLUE, 3))):
         m.place(team, n, 0.7 + 0.16 * i, 2.6 + 0.1 * (i % 2), 0.0)
@@ -107,10 +113,7 @@ def test_the_keeper_sends_back_a_ball_kicked_along_its_goal_line(side: float,
     keeper meets it at the near post with its front (met with its round side, the ball
     turned into the goal)."""
     m = ssl_match(blue=KEEPER, yellow=STATUES, seed=1)
-    referee = m.sim.referee
-    assert isinstance(referee, SslReferee)
-    while referee.state.kind != "running":
-        m.step()
+    until_running(m)
     start = (-4.30, side * 2.80)
     aim = (-4.5, -side * 0.38)
     dx, dy = aim[0] - start[0], aim[1] - start[1]
@@ -133,10 +136,7 @@ def test_a_field_player_beyond_our_goal_line_gets_out_to_a_ball_in_the_corner(
     across the goal: it comes out in front of the line first (driving straight at the ball,
     it stayed pinned against the goal's frame, a match of 2026-12-21 15 times)."""
     m = ssl_match(blue="paper", yellow=STATUES, seed=1)
-    referee = m.sim.referee
-    assert isinstance(referee, SslReferee)
-    while referee.state.kind != "running":
-        m.step()
+    until_running(m)
     m.place(BLUE, 3, *at, math.pi)
     for n in (1, 2, 4, 5):  # the others far up the field, so that shirt 3 is the nearest
         m.place(BLUE, n, 3.0, 1.5 * n - 4.5, math.pi)
@@ -165,10 +165,7 @@ def test_a_defender_coming_back_clears_a_ball_at_our_defence_areas_edge(
     went round the ball until an opponent shot.)"""
     m = Match(MatchOptions(blue=DEFENDERS, yellow=STATUES, league="ssl-b", players=4, seed=1,
                            halves=1, half_seconds=600))
-    referee = m.sim.referee
-    assert isinstance(referee, SslReferee)
-    while referee.state.kind != "running":
-        m.step()
+    referee = until_running(m)
     x, y = at
     m.place_ball(x, y)
     m.place(BLUE, 3, x + 0.6, y + 0.15, math.pi)
@@ -194,10 +191,7 @@ def test_the_keeper_gets_a_still_ball_at_its_goal_line_away(at: tuple[float, flo
     goal's side for the rest of a match, 17 stuck-ball restarts)."""
     m = Match(MatchOptions(blue=KEEPER, yellow=STATUES, league="ssl-b", players=6, seed=1,
                            halves=1, half_seconds=600))
-    referee = m.sim.referee
-    assert isinstance(referee, SslReferee)
-    while referee.state.kind != "running":
-        m.step()
+    until_running(m)
     m.place_ball(*at)
     field = SSL.field
     moved = 0.0
@@ -222,10 +216,7 @@ def test_at_their_kick_in_in_our_third_the_last_man_stands_in_the_way_to_our_goa
     within 1.2 m of the ball), and they do not score from it. (Their kicker shot straight
     from the line, past a keeper at its near post: four goals in one match.)"""
     m = ssl_match(blue="paper", yellow="zonal", seed=1)
-    referee = m.sim.referee
-    assert isinstance(referee, SslReferee)
-    while referee.state.kind != "running":
-        m.step()
+    referee = until_running(m)
     m.place_ball(-2.6, math.copysign(3.1, spot_y))
     m.sim.world.last_touch = (BLUE, 2)  # ours last: their kick-in
     while referee.state.kind != "free_kick":
