@@ -26,6 +26,7 @@ from .plans import Context, Plan, PlanFactory, Status, _name
 from .sensorial import Seen
 
 FRONT = 0.0965  # m from a robot's centre to the centre of a ball touching its front
+SPOT = FRONT + 0.06  # m behind the ball's centre: where a robot lines up to kick it
 ROBOT = 0.09  # m: a robot's radius (the rules' 180 mm diameter)
 CRUISE = 2.0  # m/s
 BRAKE = 2.5  # m/s^2: the speed profile slows down to arrive at rest
@@ -167,7 +168,7 @@ class Mover:
             # another robot at the ball: no time to line up, go at it with the kicker armed
             return self.toward(ball + unit(ball - me.point) * 0.2, u.angle, 1.5, kick=speed,
                                chip=chip), True
-        spot = ball - u * (FRONT + 0.06)
+        spot = ball - u * SPOT
         if not behind and (spot - me.point).x < 0.0 and \
                 _passes_near(me.point, spot, ball, BALL_CLEARANCE):
             # the way to the spot behind the ball runs through it toward our own goal: round
@@ -282,12 +283,11 @@ def _kickable_aim(ball: Vec2d, aim: Vec2d, limit: float, half_span: float) -> Ve
     could not get behind a ball to kick it up the field, and went round it until an
     opponent shot; a goalkeeper after a ball beside its goal at the line drove into the
     goal's side. (At their area nothing turns: a shot is not given up for a kick aside.)"""
-    reach = FRONT + 0.06
     u = unit(aim - ball)
-    spot = ball - u * reach
+    spot = ball - u * SPOT
     if spot.x >= -limit or abs(spot.y) >= half_span:
         return aim
-    along = (ball.x + limit) / reach  # the kick's component up the field, at most
+    along = (ball.x + limit) / SPOT  # the kick's component up the field, at most
     if along < -1.0:
         return aim  # deep in the area: the goalkeeper's ball
     across = math.copysign(math.sqrt(1.0 - along * along), u.y if abs(u.y) > 0.05 else ball.y)
