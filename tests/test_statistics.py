@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+import clingo
 import pytest
 
 from bdi.match import MatchOptions, play
@@ -27,6 +28,16 @@ class Frame:
 
     world: WorldState
     events: tuple[Event, ...] = field(default_factory=tuple)
+    agents: tuple[str, ...] = ()
+    steps: tuple[Acted, ...] = ()
+
+
+@dataclass
+class Acted:
+    """What the collector reads of an agent's executive.Step: the plan it ran (no cycle)."""
+
+    was_running: clingo.Symbol | None
+    cycle: None = None
 
 
 class Play:
@@ -39,7 +50,8 @@ class Play:
         self.step = 0
 
     def frame(self, ball: tuple[float, float, float, float], *events: Event,
-              touch: tuple[str, int] | None = None) -> None:
+              touch: tuple[str, int] | None = None, plan: str | None = None) -> None:
+        """One frame; ``plan``: the schematic plan the touching robot runs in it."""
         if events:  # a restart: the world the frame reports is the one after it
             self.last, ball = None, (0.0, 0.0, 0.0, 0.0)
         if touch is not None:
@@ -51,12 +63,15 @@ class Play:
         world = WorldState(self.step * CONFIG.frame_time, self.step,
                            Pose(ball[0], ball[1], 0.0, ball[2], ball[3]), robots,
                            self.last, self.touches)
-        self.collector.observe(Frame(world, events))  # type: ignore[arg-type]
+        acting = () if touch is None or plan is None else (
+            (f"{touch[0]}/{touch[1]}",), (Acted(clingo.Function(plan, [clingo.Number(2)])),))
+        self.collector.observe(Frame(world, events, *acting))  # type: ignore[arg-type]
 
-    def kick(self, robot: tuple[str, int], vx: float, vy: float) -> None:
+    def kick(self, robot: tuple[str, int], vx: float, vy: float,
+             plan: str | None = None) -> None:
         """The robot touches the ball beside it, which then rolls 0.4 m away."""
         x, y = STANDS[robot]
-        self.frame((x + 0.1, y, vx, vy), touch=robot)
+        self.frame((x + 0.1, y, vx, vy), touch=robot, plan=plan)
         speed = max(1e-9, (vx * vx + vy * vy) ** 0.5)
         self.frame((x + 0.4 * vx / speed, y + 0.4 * vy / speed, vx, vy))
 
@@ -77,6 +92,30 @@ def _completed_pass(p: Play) -> None:
 def _intercepted_pass(p: Play) -> None:
     p.kick((BLUE, 1), 0.0, -1.0)
     p.receive((YELLOW, 1))
+
+
+def _pass_played_and_received(p: Play) -> None:
+    p.kick((BLUE, 1), 0.0, 1.0, plan="pass")
+    p.receive((BLUE, 2))
+
+
+def _pass_played_and_intercepted(p: Play) -> None:
+    p.kick((BLUE, 1), 0.0, -1.0, plan="pass")
+    p.receive((YELLOW, 1))
+
+
+def _clearance_to_a_teammate(p: Play) -> None:  # completed, but not played as a pass
+    p.kick((BLUE, 1), 0.0, 1.0, plan="clear")
+    p.receive((BLUE, 2))
+
+
+def _pass_played_ended_by_a_restart(p: Play) -> None:
+    p.kick((BLUE, 1), 0.0, 1.0, plan="pass")
+    p.frame((0.0, 0.0, 0.0, 0.0), Event(1.0, "stuck", None, at=(0.0, 0.7)))
+
+
+def _shot_from_a_pass_plan(p: Play) -> None:  # at the goal: a shot whatever the plan meant
+    p.kick((BLUE, 1), 2.0, 0.1, plan="pass")
 
 
 def _dribble(p: Play) -> None:
@@ -122,22 +161,27 @@ def _goal_pushed_in(p: Play) -> None:  # dribbled over the line: no release, sti
     p.frame((1.4, -0.2, 0.3, 0.0), Event(2.0, "goal", BLUE, touch=(BLUE, 3)))
 
 
-COUNTS = ("passes_attempted", "passes_completed", "shots", "shots_on_target", "goals",
-          "own_goals", "keeper_own_goals")
-NONE = (0, 0, 0, 0, 0, 0, 0)
+COUNTS = ("passes_attempted", "passes_completed", "passes_played", "passes_received", "shots",
+          "shots_on_target", "goals", "own_goals", "keeper_own_goals")
+NONE = (0, 0, 0, 0, 0, 0, 0, 0, 0)
 CASES = [  # play, then the counts of COUNTS for blue and for yellow
-    (_completed_pass, (1, 1, 0, 0, 0, 0, 0), NONE),
-    (_intercepted_pass, (1, 0, 0, 0, 0, 0, 0), NONE),
+    (_completed_pass, (1, 1, 0, 0, 0, 0, 0, 0, 0), NONE),
+    (_intercepted_pass, (1, 0, 0, 0, 0, 0, 0, 0, 0), NONE),
+    (_pass_played_and_received, (1, 1, 1, 1, 0, 0, 0, 0, 0), NONE),
+    (_pass_played_and_intercepted, (1, 0, 1, 0, 0, 0, 0, 0, 0), NONE),
+    (_clearance_to_a_teammate, (1, 1, 0, 0, 0, 0, 0, 0, 0), NONE),
+    (_pass_played_ended_by_a_restart, (1, 0, 1, 0, 0, 0, 0, 0, 0), NONE),
+    (_shot_from_a_pass_plan, (0, 0, 0, 0, 1, 1, 0, 0, 0), NONE),
     (_dribble, NONE, NONE),
-    (_pass_ended_by_a_restart, (1, 0, 0, 0, 0, 0, 0), NONE),
-    (_shot_on_target, (0, 0, 1, 1, 0, 0, 0), NONE),
-    (_shot_wide, (0, 0, 1, 0, 0, 0, 0), NONE),
-    (_too_slow_to_reach_the_line, (1, 0, 0, 0, 0, 0, 0), NONE),
+    (_pass_ended_by_a_restart, (1, 0, 0, 0, 0, 0, 0, 0, 0), NONE),
+    (_shot_on_target, (0, 0, 0, 0, 1, 1, 0, 0, 0), NONE),
+    (_shot_wide, (0, 0, 0, 0, 1, 0, 0, 0, 0), NONE),
+    (_too_slow_to_reach_the_line, (1, 0, 0, 0, 0, 0, 0, 0, 0), NONE),
     (_a_slow_ball_left_behind, NONE, NONE),
     # a release away from the opponent goal is a pass attempt; the goal's restart ends it
-    (_keeper_own_goal, (1, 0, 0, 0, 0, 1, 1), (0, 0, 0, 0, 1, 0, 0)),
-    (_goal, (0, 0, 1, 1, 1, 0, 0), NONE),
-    (_goal_pushed_in, (0, 0, 1, 1, 1, 0, 0), NONE),
+    (_keeper_own_goal, (1, 0, 0, 0, 0, 0, 0, 1, 1), (0, 0, 0, 0, 0, 0, 1, 0, 0)),
+    (_goal, (0, 0, 0, 0, 1, 1, 1, 0, 0), NONE),
+    (_goal_pushed_in, (0, 0, 0, 0, 1, 1, 1, 0, 0), NONE),
 ]
 
 
@@ -168,17 +212,22 @@ def test_stuck_restarts_and_the_json_round_trip() -> None:
     p = Play()
     _pass_ended_by_a_restart(p)
     _completed_pass(p)
+    _pass_played_and_received(p)
     s = p.stats
     assert s.stuck_restarts == [(0.0, 0.7)]
     back = SoccerStatistics.from_json(s.to_json())
     assert back.to_json() == s.to_json()
     turned = s.swapped()
-    assert turned.passes_attempted == {BLUE: 0, YELLOW: 2}
+    assert turned.passes_attempted == {BLUE: 0, YELLOW: 3}
+    assert turned.passes_played == turned.passes_received == {BLUE: 0, YELLOW: 1}
     assert turned.stuck_restarts == [(-0.0, -0.7)]
     total = SoccerStatistics()
     total.add(s)
     total.add(turned)
-    assert total.passes_attempted == {BLUE: 2, YELLOW: 2} and total.frames == 2 * s.frames
+    assert total.passes_attempted == {BLUE: 3, YELLOW: 3} and total.frames == 2 * s.frames
+    # a summary written before the played passes were counted reads back with none
+    old = {k: v for k, v in s.to_json().items() if k not in ("passes_played", "passes_received")}
+    assert SoccerStatistics.from_json(old).passes_played == {BLUE: 0, YELLOW: 0}
 
 
 def test_a_real_match_counts_what_its_referee_saw() -> None:
@@ -192,5 +241,7 @@ def test_a_real_match_counts_what_its_referee_saw() -> None:
     assert abs(s.seconds - 30) <= 2 * CONFIG.frame_time
     assert 0 < s.crowding < 6 and 0 <= s.wall_seconds <= s.seconds
     assert all(s.passes_completed[t] <= s.passes_attempted[t] for t in (BLUE, YELLOW))
+    assert all(s.passes_received[t] <= s.passes_played[t] <= s.passes_attempted[t]
+               for t in (BLUE, YELLOW))
     assert all(s.shots_on_target[t] <= s.shots[t] for t in (BLUE, YELLOW))
     assert sum(s.possession(t) for t in (BLUE, YELLOW)) == pytest.approx(1.0)

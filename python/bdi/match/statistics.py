@@ -9,7 +9,11 @@ coach would count. specs/world.md ("Soccer statistics") defines each one.
   inside the mouth (a goal pushed in by its scorer without a release is a shot on target
   too); any other release is a **pass attempt**, ended by the next robot other
   than the passer to touch the ball (**completed** when a teammate) or by a restart; the
-  passer touching it first makes it a dribble, which is not counted;
+  passer touching it first makes it a dribble, which is not counted; a pass attempt whose
+  passer was running a ``pass`` plan when its touch began (the kick, in the Small Size League)
+  is a **pass played**, **received** when a teammate touched the ball next: the attempts count
+  every ball a robot lets go of (clearances, blocked shots and scrambles among them), the
+  played ones the passes the team meant;
 * **goals** and **own goals** (by the last touch the referee reports), and the goals the
   conceding goalkeeper touched last (**keeper own goals**);
 * **stuck-ball restarts**, and where the ball was stuck;
@@ -21,6 +25,7 @@ coach would count. specs/world.md ("Soccer statistics") defines each one.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
@@ -30,11 +35,13 @@ from soccersim.frame import TEAMS, attack_direction, other_team
 if TYPE_CHECKING:
     from soccersim.referee import Event
 
+    from ..executive.agent import Step
     from .loop import FrameReport
 
 RELEASE_DISTANCE = 0.3  # m from the robot that touched the ball last
 RELEASE_SPEED = 0.2  # m/s: a slower ball a robot leaves behind was lost, not played
 GOALKEEPER = 0  # the goalkeeper's shirt number
+PASS_PLAN = "pass"  # the schematic plan whose releases are passes played
 SHOT_SPREAD = 1.0  # goal widths either side of the goal's centre
 CROWD_DISTANCE = 0.3  # m
 WALL_DISTANCE = 0.12  # m
@@ -43,8 +50,11 @@ Robot = tuple[str, int]
 
 
 #: the counts kept per team
-_PER_TEAM = ("possession_seconds", "passes_attempted", "passes_completed", "shots",
-             "shots_on_target", "goals", "own_goals", "keeper_own_goals")
+_PER_TEAM = ("possession_seconds", "passes_attempted", "passes_completed", "passes_played",
+             "passes_received", "shots", "shots_on_target", "goals", "own_goals",
+             "keeper_own_goals")
+#: the counts kept per team as integers, as a match's JSON gives them
+_COUNTS = _PER_TEAM[1:]
 
 
 def _teams(value: int = 0) -> dict[str, int]:
@@ -60,6 +70,9 @@ class SoccerStatistics:
                                                                                      0.0))
     passes_attempted: dict[str, int] = field(default_factory=_teams)
     passes_completed: dict[str, int] = field(default_factory=_teams)
+    #: the pass attempts released from a pass plan, and those a teammate received
+    passes_played: dict[str, int] = field(default_factory=_teams)
+    passes_received: dict[str, int] = field(default_factory=_teams)
     shots: dict[str, int] = field(default_factory=_teams)
     shots_on_target: dict[str, int] = field(default_factory=_teams)
     goals: dict[str, int] = field(default_factory=_teams)
@@ -109,6 +122,7 @@ class SoccerStatistics:
                 "possession": {t: round(self.possession(t), 4) for t in TEAMS},
                 "passes_attempted": self.passes_attempted,
                 "passes_completed": self.passes_completed,
+                "passes_played": self.passes_played, "passes_received": self.passes_received,
                 "shots": self.shots, "shots_on_target": self.shots_on_target,
                 "goals": self.goals, "own_goals": self.own_goals,
                 "keeper_own_goals": self.keeper_own_goals,
@@ -119,9 +133,8 @@ class SoccerStatistics:
     @staticmethod
     def from_json(data: dict[str, Any]) -> SoccerStatistics:
         stats = SoccerStatistics(seconds=data["seconds"])
-        for name in ("passes_attempted", "passes_completed", "shots", "shots_on_target",
-                     "goals", "own_goals", "keeper_own_goals"):
-            setattr(stats, name, dict(data[name]))
+        for name in _COUNTS:  # a count a summary written before it existed did not keep: 0
+            setattr(stats, name, dict(data.get(name, _teams())))
         stats.possession_seconds = {t: data["possession"][t] * data["seconds"] for t in TEAMS}
         stats.stuck_restarts = [(x, y) for x, y in data["stuck_restarts"]]
         stats.frames = data["frames"]
@@ -135,12 +148,14 @@ class SoccerStatistics:
             return ", ".join(f"{names.get(t, t)} {values[t]}" for t in TEAMS)
 
         done = {t: (f"{self.passes_completed[t]}/{self.passes_attempted[t]}") for t in TEAMS}
+        played = {t: (f"{self.passes_received[t]}/{self.passes_played[t]}") for t in TEAMS}
         on = {t: f"{self.shots_on_target[t]}/{self.shots[t]}" for t in TEAMS}
         where = ", ".join(f"({x:+.2f}, {y:+.2f})" for x, y in self.stuck_restarts) or "none"
         return [
             "Possession: " + ", ".join(f"{names.get(t, t)} {100 * self.possession(t):.0f}%"
                                        for t in TEAMS),
-            f"Passes completed/attempted: {both(done)}",
+            f"Passes completed/attempted: {both(done)}; played as passes, received/played: "
+            f"{both(played)}",
             f"Shots on target/shots: {both(on)}",
             f"Goals: {both(self.goals)}; own goals conceded: {both(self.own_goals)} (by the "
             f"goalkeeper: {both(self.keeper_own_goals)})",
@@ -164,6 +179,9 @@ class StatisticsCollector:
         self._holder: Robot | None = None
         #: a pass attempt waiting for the next robot to touch the ball
         self._pass: Robot | None = None
+        #: whether the holder ran a pass plan when its touch began, and the attempt waiting
+        self._holder_passing = False
+        self._pass_played = False
 
     def observe(self, report: FrameReport) -> None:
         world, stats, dt = report.world, self.stats, self.config.frame_time
@@ -180,7 +198,7 @@ class StatisticsCollector:
         # a new touch, or the last touch passing to another robot that touches the ball
         if world.last_touch is not None and (world.touches != self._touches or
                                              world.last_touch != self._last_touch):
-            self._touched(world.last_touch)
+            self._touched(world.last_touch, report.agents, report.steps)
         self._touches, self._last_touch = world.touches, world.last_touch
         holder = self._holder
         if holder is not None and holder in poses:
@@ -194,15 +212,24 @@ class StatisticsCollector:
         if self._at_wall(ball.x, ball.y):
             stats.wall_seconds += dt
 
-    def _touched(self, robot: Robot) -> None:
+    def _touched(self, robot: Robot, agents: Sequence[str], steps: Sequence[Step]) -> None:
         """A robot touched the ball: it ends a pass attempt (completed when a teammate of the
         passer touched it; the passer's own touch makes it a dribble, not a pass)."""
         passer = self._pass
         if passer is not None and robot != passer:
-            self.stats.passes_attempted[passer[0]] += 1
-            self.stats.passes_completed[passer[0]] += robot[0] == passer[0]
+            self._count_pass(passer[0], completed=robot[0] == passer[0])
         self._pass = None
         self._holder = robot
+        self._holder_passing = _acting_plan(robot, agents, steps) == PASS_PLAN
+
+    def _count_pass(self, team: str, completed: bool) -> None:
+        """The pass attempt waiting ends, completed or not."""
+        stats = self.stats
+        stats.passes_attempted[team] += 1
+        stats.passes_completed[team] += completed
+        if self._pass_played:
+            stats.passes_played[team] += 1
+            stats.passes_received[team] += completed
 
     def _release(self, robot: Robot, x: float, y: float, vx: float, vy: float) -> None:
         """A release: a shot when the ball, rolling straight with the ball's deceleration,
@@ -219,7 +246,7 @@ class StatisticsCollector:
                 self.stats.shots[robot[0]] += 1
                 self.stats.shots_on_target[robot[0]] += abs(cross) <= f.goal_width / 2
                 return
-        self._pass = robot
+        self._pass, self._pass_played = robot, self._holder_passing
 
     def _at_wall(self, x: float, y: float) -> bool:
         """Within WALL_DISTANCE of a side wall, or of an end wall beside the goal mouth."""
@@ -243,5 +270,16 @@ class StatisticsCollector:
             stats.stuck_restarts.append(event.at)
         if event.kind in ("goal", "kickoff", "stuck"):  # the ball is placed anew
             if self._pass is not None:
-                stats.passes_attempted[self._pass[0]] += 1
+                self._count_pass(self._pass[0], completed=False)
             self._pass = self._holder = None
+
+
+def _acting_plan(robot: Robot, agents: Sequence[str], steps: Sequence[Step]) -> str | None:
+    """The name of the schematic plan the robot's agent acted with this frame (the running plan
+    after its cycle), or None (no plan, or no agent of this match)."""
+    name = f"{robot[0]}/{robot[1]}"
+    for agent, step in zip(agents, steps, strict=True):
+        if agent == name:
+            plan = step.cycle.running if step.cycle is not None else step.was_running
+            return plan.name if plan is not None else None
+    return None
