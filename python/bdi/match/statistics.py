@@ -1,5 +1,6 @@
-"""Soccer statistics of a match, from the true world state (never from the percepts): what a
-coach would count. specs/world.md ("Soccer statistics") defines each one.
+"""Soccer statistics of a match, from the true world state (never from the percepts; the
+passes played alone read which plan each robot ran): what a coach would count. specs/world.md
+("Soccer statistics") defines each one.
 
 * **possession**: the share of the match each team touched the ball last;
 * **releases**: a robot *releases* the ball when, having touched it last, the ball gets
