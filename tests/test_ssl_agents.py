@@ -183,6 +183,39 @@ def test_a_defender_coming_back_clears_a_ball_at_our_defence_areas_edge(
     m.close()
 
 
+@pytest.mark.parametrize(("ball", "start", "opponent"), [
+    ((-3.62, -0.20), (-2.2, 0.6), (-3.25, -0.15)),
+    ((-3.62, -0.20), (-2.2, 0.6), (-3.30, -0.05)),
+    ((-3.62, -0.20), (-2.2, -1.0), (-3.30, -0.35)),
+    ((-3.60, -0.80), (-2.0, 0.2), (-3.30, -0.60)),
+])
+def test_a_defender_running_for_a_ball_in_our_defence_area_stops_outside_it(
+        ball: tuple[float, float], start: tuple[float, float],
+        opponent: tuple[float, float]) -> None:
+    """A ball just inside our defence area (the keeper's), the right defender 2 m up the
+    field running for it, an opponent standing in its way: its centre never enters the
+    area. (It braked only for its target, which is kept out of the area; stepping aside
+    round the opponent, at full speed, it ran up to 0.15 m into the area here, and in a match
+    of 2026-12-21 0.3 m, where the ball it met went into our goal off the keeper.)"""
+    m = Match(MatchOptions(blue=DEFENDERS, yellow=STATUES, league="ssl-b", players=4, seed=1,
+                           halves=1, half_seconds=600))
+    referee = until_running(m)
+    m.place_ball(*ball)
+    m.place(BLUE, 3, *start, math.pi)
+    m.place(BLUE, 2, 0.5, 2.5, math.pi)  # the other defender far off
+    m.place(YELLOW, 1, *opponent, 0.0)
+    field = SSL.field
+    deepest = 0.0
+    for _ in range(150):  # 2.5 s
+        m.step()
+        robot = m.sim.world.robots[(BLUE, 3)].body.position
+        if abs(robot.y) < field.penalty_width / 2:
+            deepest = max(deepest, -(field.half_length - field.penalty_depth) - robot.x)
+    assert deepest <= 0.0, f"shirt 3's centre {deepest:.2f} m into our defence area"
+    assert referee.fouls[BLUE]["defence_area"] == 0, "touched from in our defence area"
+    m.close()
+
+
 @pytest.mark.parametrize("at", [(-4.43, -0.66), (-4.45, 0.60), (-4.40, -0.30)])
 def test_the_keeper_gets_a_still_ball_at_its_goal_line_away(at: tuple[float, float]) -> None:
     """A still ball in our defence area at the goal line, beside the goal or in its mouth

@@ -40,6 +40,10 @@ KICK_HEADING = 0.15  # rad off the aim that still counts as facing it
 BALL_CLEARANCE = 0.2  # m: a way to the ball's far side passing nearer than this rounds it
 AREA_MARGIN = 0.12  # m: a field player's targets keep this far out of the defence areas ...
 KICK_MARGIN = 0.06  # m: ... but its spot behind a ball to kick only this (its centre outside)
+AREA_STOP = 0.04  # m: a field player's centre stops this far out of a defence area, ...
+AREA_BRAKE = 1.5  # m/s^2: ... braking at this (under the robot's 3.5, which it shares with
+#: turning its way and which it reaches only after the command's delay)
+LAG = 0.08  # s: the camera's delay and the radio's latency, which a robot drives on unseen
 #: game states (team-relative, the percept's gameState/1) in which the ball is not ours
 KEEP_AWAY = frozenset({"stop", "theirKickoff", "theirFreeKick"})
 
@@ -131,6 +135,8 @@ class Mover:
         calls it only when the ball is its to play (the rules of stop are ``toward``'s)."""
         if self.state == "halt":
             return OMNI_STOP
+        if self.context.me != 0:
+            v = _area_brake(self.me, v, self.context.view.geometry.field)
         local = v.rotated(-self.me.theta)
         omega = max(-TURN_MAX, min(TURN_MAX, TURN_GAIN * wrap_angle(heading - self.me.theta)))
         return OmniCommand(round(local.x, 2), round(local.y, 2), round(omega, 2),
@@ -249,6 +255,32 @@ def _out_of_defence_areas(point: Vec2d, field: FieldConfig, margin: float) -> Ve
     if abs(point.x) > inner and abs(point.y) < field.penalty_width / 2 + margin:
         return Vec2d(math.copysign(inner, point.x), point.y)
     return point
+
+
+def _area_brake(me: Seen, v: Vec2d, field: FieldConfig) -> Vec2d:
+    """A field player's velocity, its part toward a defence area cut to what stops its centre
+    ``AREA_STOP`` out of the area at ``AREA_BRAKE``, after the ``LAG`` it drives on at the
+    speed it has. A target kept out of the area is not enough: a defender coming back at full speed
+    for a ball at our area's edge, stepping aside round a robot on the way, ran 0.3 m into
+    the area, and the ball it met there went into our goal off the keeper."""
+    depth, half = field.half_length - field.penalty_depth, field.penalty_width / 2
+    point = me.point
+    for side in (-1.0, 1.0):
+        if side * point.x > field.half_length:
+            continue  # beyond the goal line: its way out in front of the line is through it
+        # the nearest point of the area (the part of it on the field) and the way out of it
+        nearest = Vec2d(side * max(depth, min(field.half_length, side * point.x)),
+                        max(-half, min(half, point.y)))
+        off = point - nearest
+        gap = off.length
+        if gap < 1e-9:
+            continue  # inside: its target is out of the area, and braking would keep it in
+        out = off / gap
+        room = gap - AREA_STOP - LAG * max(0.0, -me.velocity.dot(out))
+        inward, most = -v.dot(out), math.sqrt(2 * AREA_BRAKE * max(0.0, room))
+        if inward > most:
+            v += out * (inward - most)
+    return v
 
 
 def _round_defence_areas(me: Vec2d, target: Vec2d, field: FieldConfig, margin: float,
