@@ -260,9 +260,9 @@ def _out_of_defence_areas(point: Vec2d, field: FieldConfig, margin: float) -> Ve
 def _area_brake(me: Seen, v: Vec2d, field: FieldConfig) -> Vec2d:
     """A field player's velocity, its part toward a defence area cut to what stops its centre
     ``AREA_STOP`` out of the area at ``AREA_BRAKE``, after the ``LAG`` it drives on at the
-    speed it has. A target kept out of the area is not enough: a defender coming back at full speed
-    for a ball at our area's edge, stepping aside round a robot on the way, ran 0.3 m into
-    the area, and the ball it met there went into our goal off the keeper."""
+    speed it has. A target kept out of the area is not enough: a defender coming back at
+    full speed for a ball at our area's edge, stepping aside round a robot on the way, ran
+    0.3 m into the area, and the ball it met there went into our goal off the keeper."""
     depth, half = field.half_length - field.penalty_depth, field.penalty_width / 2
     point = me.point
     for side in (-1.0, 1.0):
