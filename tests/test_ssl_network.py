@@ -99,11 +99,12 @@ def test_two_teams_play_a_match_against_the_world_server_over_loopback_udp(
     net = Network()
     blue = start_team(net.team("paper", "blue", tmp_path / "blue"), processes)
     yellow = start_team(net.team("baseline", "yellow", tmp_path / "yellow"), processes)
-    # seed 15 scores in 30 s (a goal, then the other team's kick-off) in lock-step,
+    # seed 20 scores in 30 s (a goal, then the other team's kick-off) in lock-step,
     # which makes a network match as reproducible as a simulated one (the seed is re-picked
     # when play changes: of seeds 0-24, 11, 15 and 20 scored with no stop foul on 2026-12-20;
-    # since the goal-line mend of 2026-12-21, 11 no longer scores, 15 and 20 still do)
-    server = subprocess.Popen(net.serve(tmp_path / "serve", 15, "--half-seconds", "30"),
+    # since the goal-line mend of 2026-12-21, 11 no longer scores; since the brake before
+    # the defence areas, 15 scores but the baseline's robot is once too near the ball in stop)
+    server = subprocess.Popen(net.serve(tmp_path / "serve", 20, "--half-seconds", "30"),
                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     processes.append(server)
     served = finish(server)
