@@ -21,9 +21,9 @@ SSL = league("ssl-b")
 
 
 def ssl_match(blue: str = "paper", yellow: str = "baseline", seconds: float = 600.0,
-              seed: int = 4) -> Match:
-    return Match(MatchOptions(blue=blue, yellow=yellow, league="ssl-b", players=6, seed=seed,
-                              halves=1, half_seconds=seconds))
+              seed: int = 4, players: int = 6) -> Match:
+    return Match(MatchOptions(blue=blue, yellow=yellow, league="ssl-b", players=players,
+                              seed=seed, halves=1, half_seconds=seconds))
 
 
 def until_running(match: Match) -> SslReferee:
@@ -163,8 +163,7 @@ def test_a_defender_coming_back_clears_a_ball_at_our_defence_areas_edge(
     touched from in the area (the referee's foul). (Driving straight for the spot
     behind the ball, a defender knocked it toward our goal; with that spot in the area, it
     went round the ball until an opponent shot.)"""
-    m = Match(MatchOptions(blue=DEFENDERS, yellow=STATUES, league="ssl-b", players=4, seed=1,
-                           halves=1, half_seconds=600))
+    m = ssl_match(DEFENDERS, STATUES, seed=1, players=4)
     referee = until_running(m)
     x, y = at
     m.place_ball(x, y)
@@ -197,8 +196,7 @@ def test_a_defender_running_for_a_ball_in_our_defence_area_stops_outside_it(
     area. (It braked only for its target, which is kept out of the area; stepping aside
     round the opponent, at full speed, it ran up to 0.15 m into the area here, and in a match
     of 2026-12-21 0.3 m, where the ball it met went into our goal off the keeper.)"""
-    m = Match(MatchOptions(blue=DEFENDERS, yellow=STATUES, league="ssl-b", players=4, seed=1,
-                           halves=1, half_seconds=600))
+    m = ssl_match(DEFENDERS, STATUES, seed=1, players=4)
     referee = until_running(m)
     m.place_ball(*ball)
     m.place(BLUE, 3, *start, math.pi)
@@ -222,8 +220,7 @@ def test_the_keeper_gets_a_still_ball_at_its_goal_line_away(at: tuple[float, flo
     (no field player may touch it): within 2 s the keeper has it away, and never drives into
     its goal (after the spot behind the ball beyond the line, it was pinned against the
     goal's side for the rest of a match, 17 stuck-ball restarts)."""
-    m = Match(MatchOptions(blue=KEEPER, yellow=STATUES, league="ssl-b", players=6, seed=1,
-                           halves=1, half_seconds=600))
+    m = ssl_match(KEEPER, STATUES, seed=1)
     until_running(m)
     m.place_ball(*at)
     field = SSL.field
