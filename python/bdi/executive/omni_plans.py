@@ -263,24 +263,27 @@ def _area_brake(me: Seen, v: Vec2d, field: FieldConfig) -> Vec2d:
     speed it has. A target kept out of the area is not enough: a defender coming back at
     full speed for a ball at our area's edge, stepping aside round a robot on the way, ran
     0.3 m into the area, and the ball it met there went into our goal off the keeper."""
-    depth, half = field.half_length - field.penalty_depth, field.penalty_width / 2
-    point = me.point
+    depth, half, length = (field.half_length - field.penalty_depth, field.penalty_width / 2,
+                           field.half_length)
+    # plain floats (the same arithmetic as Vec2d's): every field player, every step
+    px, py = me.point
+    wx, wy = me.velocity
+    vx, vy = v
     for side in (-1.0, 1.0):
-        if side * point.x > field.half_length:
+        if side * px > length:
             continue  # beyond the goal line: its way out in front of the line is through it
         # the nearest point of the area (the part of it on the field) and the way out of it
-        nearest = Vec2d(side * max(depth, min(field.half_length, side * point.x)),
-                        max(-half, min(half, point.y)))
-        off = point - nearest
-        gap = off.length
+        ox = px - side * max(depth, min(length, side * px))
+        oy = py - max(-half, min(half, py))
+        gap = math.sqrt(ox**2 + oy**2)
         if gap < 1e-9:
             continue  # inside: its target is out of the area, and braking would keep it in
-        out = off / gap
-        room = gap - AREA_STOP - LAG * max(0.0, -me.velocity.dot(out))
-        inward, most = -v.dot(out), math.sqrt(2 * AREA_BRAKE * max(0.0, room))
+        ux, uy = ox / gap, oy / gap
+        room = gap - AREA_STOP - LAG * max(0.0, -(wx * ux + wy * uy))
+        inward, most = -(vx * ux + vy * uy), math.sqrt(2 * AREA_BRAKE * max(0.0, room))
         if inward > most:
-            v += out * (inward - most)
-    return v
+            vx, vy = vx + ux * (inward - most), vy + uy * (inward - most)
+    return Vec2d(vx, vy)
 
 
 def _round_defence_areas(me: Vec2d, target: Vec2d, field: FieldConfig, margin: float,
