@@ -11,7 +11,10 @@ from pathlib import Path
 import pytest
 from rerun.chunk import RrdReader
 
-from bdi.match import MatchOptions, play
+from bdi.errors import BdiError
+from bdi.match import Match, MatchOptions, play
+from bdi.match.outputs import FrameText, MatchOutputs, OutputWriter
+from bdi.symbols import SymbolText
 
 FRAMES = 2 * 90  # two halves of three seconds at 30 fps
 
@@ -90,6 +93,37 @@ def test_trace_has_a_header_and_a_line_per_cycle_and_agent(played: tuple[Path, P
     for key in ("frame", "time", "agent", "cycle", "percept", "justified", "applicable",
                 "selected", "reaction", "was_running", "running", "sent", "status", "action"):
         assert key in first
+
+
+def test_the_writer_process_writes_the_trace_the_match_would_write_itself(
+        played: tuple[Path, Path], tmp_path: Path) -> None:
+    """The trace's bytes do not depend on who wrote them: the same match, its frames handed
+    to an OutputWriter in this process, gives the writer process's file byte for byte."""
+    _, trace = played
+    match = Match(MatchOptions(seed=2, halves=2, half_seconds=3.0))
+    match.keep_records = True
+    here = tmp_path / "here.jsonl"
+    writer, frames = OutputWriter(here, match.trace_header(), None), FrameText(match.text)
+    while not match.sim.finished:
+        writer.frame(frames(match.step()))
+    writer.close()
+    assert here.read_bytes() == trace.read_bytes()
+
+
+def test_a_writer_process_that_stops_is_an_error_of_the_match(tmp_path: Path) -> None:
+    outputs = MatchOutputs()
+    outputs.open(SymbolText(), tmp_path / "trace.jsonl", {"trace": "bdi match"})
+    outputs._process.kill()
+    with pytest.raises(BdiError, match="the writer of the trace and recording stopped"):
+        outputs.close()
+
+
+def test_an_output_that_cannot_be_written_is_said_before_the_match(bdi, tmp_path: Path,
+                                                                   ) -> None:
+    run = bdi("match", "--halves", "1", "--half-seconds", "1", "--trace", str(tmp_path))
+    assert run.code == 2
+    assert f"--trace {tmp_path}: cannot be written" in run.err
+    assert "Played" not in run.out and "Traceback" not in run.err
 
 
 def test_explain_says_why_the_plan_won(bdi, played: tuple[Path, Path]) -> None:

@@ -296,7 +296,7 @@ def cmd_match(args: argparse.Namespace) -> int:
     if trace:
         print(f"Trace: {trace}  (one JSON line per cycle and agent; bdi explain reads it)")
     if record:
-        from .match.recording import display_available
+        from .match.outputs import display_available
 
         if args.viewer and display_available():
             print(f"Recording: {record} (streamed to the viewer too)")

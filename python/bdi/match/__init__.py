@@ -3,7 +3,8 @@
 * ``loop``: the match loop and the frame report;
 * ``teams``: team folders and their role files;
 * ``trace``: the trace's writer and reader, and the one serialisation of a step;
-* ``recording``: rerun recordings (imported only to record);
+* ``outputs``: the writer process that writes the trace and the recording off the loop's path;
+* ``recording``: rerun recordings (imported only to record, by the writer process);
 * ``faults``: fault injection, installed into the world and the agents by the match;
 * ``summary``: the result of a match and its summary text.
 """

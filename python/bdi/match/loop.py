@@ -13,7 +13,7 @@ import time
 from collections import Counter
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
@@ -39,13 +39,11 @@ from ..latency import summarize
 from ..progress import bar
 from ..symbols import SymbolText
 from .faults import Faults, StallFault
+from .outputs import BATCH_FRAMES, MatchOutputs, RecordingSpec
 from .statistics import StatisticsCollector
 from .summary import AgentSummary, MatchResult
 from .teams import relative, team_roles
-from .trace import TraceWriter, source_hashes, step_record
-
-if TYPE_CHECKING:
-    from .recording import Recorder
+from .trace import source_hashes, step_record
 
 
 @dataclass
@@ -280,13 +278,11 @@ class Match:
             self.intended[agent.name][chosen[1]] += 1
 
     # -- the whole match
-    def run(self, trace: Path | None = None, recorder: Recorder | None = None,
-            progress: bool = False) -> MatchResult:
-        """Play to the end. A recorder (bdi.match.recording) is called only when one is given;
-        with ``progress``, a bar on standard error (when it is a terminal) counts the
-        simulated seconds."""
-        writer = TraceWriter(trace, self.trace_header()) if trace else None
-        self.keep_records = writer is not None or recorder is not None
+    def run(self, outputs: MatchOutputs | None = None, progress: bool = False) -> MatchResult:
+        """Play to the end. ``outputs`` (opened: outputs.py) writes the trace and the
+        recording, each frame handed to it after the step; with ``progress``, a bar on standard
+        error (when it is a terminal) counts the simulated seconds."""
+        self.keep_records = outputs is not None
         sim = self.sim
         o = self.options
         meter = bar(o.halves * o.half_seconds, f"{o.blue} v {o.yellow}, seed {o.seed}",
@@ -298,11 +294,8 @@ class Match:
                 meter.update(self.config.frame_time)
                 if report.events:
                     meter.set_postfix_str("{blue}-{yellow}".format(**sim.score), refresh=False)
-                if writer:
-                    for record in report.records:
-                        writer.write(record)
-                if recorder is not None:
-                    recorder.observe(report)
+                if outputs is not None:
+                    outputs.frame(report)
                 if self.options.realtime:
                     lag = report.time - (time.perf_counter() - start)
                     if lag > 0:
@@ -310,10 +303,8 @@ class Match:
         finally:
             meter.close()
             self.close()
-            if writer:
-                writer.close()
-            if recorder is not None:
-                recorder.close()
+            if outputs is not None:
+                outputs.close()  # what was played is written, a stopped match's too
         return self.result(time.perf_counter() - start)
 
     def trace_header(self) -> dict[str, Any]:
@@ -364,14 +355,26 @@ class Match:
 
 def play(options: MatchOptions, trace: Path | None = None, record: Path | None = None,
          viewer: bool = False, progress: bool = False) -> MatchResult:
-    """Play a whole match; ``record`` writes a rerun recording (and ``viewer`` streams it);
+    """Play a whole match; ``trace`` writes its trace, ``record`` a rerun recording (and
+    ``viewer`` streams it), both by a writer process started before the agents are compiled;
     ``progress`` shows a progress bar on a terminal."""
-    match = Match(options, beliefs=record is not None)
-    recorder = None
-    if record is not None:
-        from .recording import Recorder, recording_id  # rerun is loaded only to record
+    outputs = MatchOutputs() if trace is not None or record is not None else None
+    try:
+        match = Match(options, beliefs=record is not None)
+        if outputs is not None:
+            recording = None if record is None else RecordingSpec(
+                record, match.config, match.names,
+                recording_id(options.blue, options.yellow, options.seed), viewer,
+                flush_frames=30 if options.realtime else 300)
+            outputs.open(match.text, trace, match.trace_header() if trace else None, recording,
+                         batch_frames=1 if options.realtime else BATCH_FRAMES)
+    except BaseException:
+        if outputs is not None:
+            outputs.abandon()
+        raise
+    return match.run(outputs, progress)
 
-        recorder = Recorder(record, match.config, list(match.names),
-                            recording_id(options.blue, options.yellow, options.seed),
-                            viewer=viewer, flush_frames=30 if options.realtime else 300)
-    return match.run(trace, recorder, progress)
+
+def recording_id(blue: str, yellow: str, seed: int) -> str:
+    """The recording's id in rerun: the teams and the seed."""
+    return f"{Path(blue).name}-vs-{Path(yellow).name}-seed{seed}"

@@ -1,10 +1,11 @@
 """Rerun recordings of matches: the field, and every robot's mind. All rerun calls live here.
 
-A match records only when asked (``bdi match --record FILE.rrd``): the match loop checks for a
-recorder before calling it, and this module is imported only then. The recorder takes each
-frame's report (the true world, the packet, each robot's step and the trace's record of it)
-and nothing else; it gathers the rows and sends them in columns (``rr.send_columns``) every
-``flush_frames`` frames, which costs a fraction of one log call per entity per frame.
+A match records only when asked (``bdi match --record FILE.rrd``), and this module is imported
+only then, by the match's writer process (outputs.py). The recorder takes each frame as plain
+data (outputs.RecordedFrame: the true world, the packet, and per robot the trace's record of
+its step, its beliefs printed and its deliberation time) and nothing else; it gathers the
+rows and sends them in columns (``rr.send_columns``) every ``flush_frames`` frames, which costs
+a fraction of one log call per entity per frame.
 
 Entities (rerun's 2D views draw y downward, so y is negated throughout):
 
@@ -33,26 +34,20 @@ from __future__ import annotations
 
 import functools
 import math
-import os
 from collections import defaultdict
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
-import clingo
 import numpy as np
 import rerun as rr
 import rerun.blueprint as rrb
 
 from soccersim.config import RobotConfig, WorldConfig
 
-from ..executive.agent import Step
 from ..executive.geometry import FieldGeometry
-from ..symbols import SymbolText
-
-if TYPE_CHECKING:
-    from .loop import FrameReport
+from .outputs import AgentFrame, RecordedFrame, display_available
 
 TEAM_COLOURS = {"blue": (60, 120, 255), "yellow": (240, 200, 40)}
 BALL_COLOUR = (255, 120, 0)
@@ -202,15 +197,16 @@ def _short(rule: str) -> str:
     return f"{Path(path).name}:{line}" if line else Path(path).name
 
 
-def _mind(record: dict[str, Any], step: Step, text: Callable[[clingo.Symbol], str] = str,
-          ) -> dict[str, str]:
+def _mind(agent: AgentFrame) -> dict[str, str]:
     """What the recording shows of a robot's mind at one cycle: the trace's record of it, and
-    the beliefs of its model; in short (for the log and the label) and whole (the document).
-    ``text`` prints a symbol (a SymbolText remembers them)."""
+    the beliefs of its model; in short (for the log and the label) and whole (the document)."""
+    record = agent.record
     selected = record.get("selected")
-    if step.cycle is None:
-        decision = f"did not deliberate ({step.problem})"
-        chosen, headline = f"**did not deliberate**: {step.problem}", "(no cycle)"
+    status, action = record["status"], record["action"]
+    if not agent.deliberated:
+        problem = record.get("problem", "")
+        decision = f"did not deliberate ({problem})"
+        chosen, headline = f"**did not deliberate**: {problem}", "(no cycle)"
     elif selected is None:
         decision = chosen = "selected nothing: no rule applies"
         headline = "-"
@@ -224,30 +220,25 @@ def _mind(record: dict[str, Any], step: Step, text: Callable[[clingo.Symbol], st
         chosen = f"**selected** `{selected['plan']}`, by {kind}"
         headline = str(selected["plan"])
     running = record.get("running") or "none"
-    decision += f" · running {running} [{step.status}] · {step.action}"
+    decision += f" · running {running} [{status}] · {action}"
     justified = ", ".join(f"{j['desire']} {j['importance']}" for j in record.get("justified", []))
     applicable = ", ".join(f"{a['plan']} {a['importance']} ({_short(a['rule'])})"
                            for a in record.get("applicable", []))
     desires = f"desires {justified or 'none'} · intentions " + (", ".join(
         f"{a['plan']} {a['importance']}" for a in record.get("applicable", [])) or "none")
-    believed = () if step.cycle is None else (step.cycle.deliberation.beliefs or ())
-    percept = sorted(text(a) for a in step.percept)
+    percept = record["percept"]
     seen = set(percept)
-    inferred = ", ".join(f"`{b}`" for b in map(text, believed) if b not in seen) or "nothing"
+    inferred = ", ".join(f"`{b}`" for b in agent.beliefs if b not in seen) or "nothing"
     perceived = ", ".join(f"`{a}`" for a in percept) or "nothing"
     document = "\n\n".join([
         chosen,
-        f"**running** `{running}` ({step.status}) · **action** `{step.action}`",
+        f"**running** `{running}` ({status}) · **action** `{action}`",
         f"**justified desires**: {justified or 'none'}",
         f"**applicable intentions**: {applicable or 'none'}",
         f"**infers**: {inferred}",
         f"**perceives**: {perceived}"])
     return {"decision": decision, "desires": desires, "document": document,
             "headline": headline}
-
-
-def display_available() -> bool:
-    return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
 
 
 class Recorder:
@@ -285,7 +276,6 @@ class Recorder:
         self.trails: dict[str, list[tuple[float, float]]] = defaultdict(list)
         self.desires: dict[str, dict[str, float]] = defaultdict(dict)
         self.pending = 0
-        self.text = SymbolText()
         self.minds: dict[str, tuple[tuple[Any, ...], dict[str, str]]] = {}
 
     # -- gathering
@@ -302,8 +292,8 @@ class Recorder:
         self._row(path + "/trail", "strip", frame, time, strip=[*trail[::3], point],
                   colour=colour)
 
-    def observe(self, report: FrameReport) -> None:
-        """Take one frame (called by the match after each step)."""
+    def observe(self, report: RecordedFrame) -> None:
+        """Take one frame."""
         frame, now = report.index, report.time
         world = report.world
         ball = world.ball
@@ -314,12 +304,12 @@ class Recorder:
         robot = self.config.robot
         size = robot.size if isinstance(robot, RobotConfig) else 2 * robot.radius
         poses = {f"{r.team}/{r.number}": r.pose for r in world.robots}
-        records = report.records or ({},) * len(report.steps)
-        for name, step, record in zip(report.agents, report.steps, records, strict=True):
+        for agent in report.agents:
+            name = agent.name
             team, number = name.split("/")
             pose = poses[name]
             colour = TEAM_COLOURS[team]
-            mind = self._mind_of(name, record, step)
+            mind = self._mind_of(agent)
             self._row(f"field/robots/{name}", "robot", frame, now,
                       strip=robot_outline(pose.x, pose.y, pose.theta, size), colour=colour,
                       mind=mind["document"])
@@ -328,13 +318,13 @@ class Recorder:
                       point=_flip(pose.x, pose.y + side * LABEL_OFFSET), radius=0.001,
                       colour=colour, label=f"{team[0]}{number} {mind['headline']}")
             self._trail(f"field/robots/{name}", frame, now, _flip(pose.x, pose.y), colour)
-            level = "INFO" if step.cycle is not None else "WARN"
+            level = "INFO" if agent.deliberated else "WARN"
             for part in ("decision", "desires"):
                 self._row(f"minds/{name}/log/{part}", "text", frame, now, text=mind[part],
                           level=level)
             self._row(f"minds/{name}/mind", "document", frame, now, text=mind["document"])
-            self._row(f"latency/{name}", "scalar", frame, now, value=step.latency_ms)
-            self._importance(name, record, frame, now)
+            self._row(f"latency/{name}", "scalar", frame, now, value=agent.latency_ms)
+            self._importance(name, agent.record, frame, now)
         packet = report.packet
         if packet is not None and self._noisy():
             if packet.ball is not None:
@@ -354,18 +344,18 @@ class Recorder:
         if self.pending >= self.flush_frames:
             self.flush()
 
-    def _mind_of(self, name: str, record: dict[str, Any], step: Step) -> dict[str, str]:
+    def _mind_of(self, agent: AgentFrame) -> dict[str, str]:
         """_mind, made again only when something it shows changed since the robot's last
         frame (most frames a robot perceives, believes and does what it did)."""
-        beliefs = None if step.cycle is None else step.cycle.deliberation.beliefs
-        key = (step.percept, beliefs, step.cycle is None, step.problem, step.status,
-               step.action, *(record.get(k) for k in ("selected", "running", "justified",
-                                                      "applicable")))
-        last = self.minds.get(name)
+        record = agent.record
+        key = (agent.deliberated, agent.beliefs,
+               *(record.get(k) for k in ("percept", "problem", "status", "action", "selected",
+                                         "running", "justified", "applicable")))
+        last = self.minds.get(agent.name)
         if last is not None and last[0] == key:
             return last[1]
-        mind = _mind(record, step, self.text)
-        self.minds[name] = (key, mind)
+        mind = _mind(agent)
+        self.minds[agent.name] = (key, mind)
         return mind
 
     def _importance(self, name: str, record: dict[str, Any], frame: int, now: float) -> None:
@@ -426,6 +416,3 @@ class Recorder:
         self.rec.flush()
         self.rec.disconnect()
 
-
-def recording_id(blue: str, yellow: str, seed: int) -> str:
-    return f"{Path(blue).name}-vs-{Path(yellow).name}-seed{seed}"

@@ -24,7 +24,7 @@ import sys
 import time
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 from soccersim import BLUE, YELLOW, league
 from soccersim.actions import OMNI_STOP, STOP, Command, OmniCommand
@@ -43,8 +43,9 @@ from ..executive.sensorial import LEAGUE_SENSORIAL, TeamView
 from ..executive.tracker import SSL_TRACKER
 from ..latency import summarize
 from ..match.loop import FrameReport, compile_roles
+from ..match.outputs import MatchOutputs, RecordingSpec
 from ..match.teams import team_roles
-from ..match.trace import TraceWriter, source_hashes, step_record
+from ..match.trace import source_hashes, step_record
 from ..symbols import SymbolText
 from .codec import (
     Malformed,
@@ -70,9 +71,6 @@ from .net import (
 from .proto.messages_robocup_ssl_detection_pb2 import SSL_DetectionFrame
 from .proto.messages_robocup_ssl_wrapper_pb2 import SSL_WrapperPacket
 from .proto.ssl_gc_referee_message_pb2 import Referee
-
-if TYPE_CHECKING:
-    from ..match.recording import Recorder
 
 
 @dataclass(frozen=True)
@@ -155,8 +153,7 @@ class TeamClient:
         self._geometry: tuple[int, int] | None = None
         self._frame = 0
         self.text = SymbolText()
-        self._writer: TraceWriter | None = None
-        self._recorder: Recorder | None = None
+        self._outputs: MatchOutputs | None = None  # the trace's and the recording's writer
         self._poses: dict[int, Pose] = {}  # each robot's last seen pose (the recording's)
         self._vision = receiver(o.vision, o.interface)
         self._referee = None if o.referee is None else receiver(o.referee, o.interface)
@@ -251,7 +248,7 @@ class TeamClient:
         ours, theirs = self.score[self.options.color], self.score[other_team(self.options.color)]
         actions: dict[int, Command] = {}
         steps, records = [], []
-        keep = self._writer is not None or self._recorder is not None
+        keep = self._outputs is not None
         for agent in self.agents:
             step = agent.step(ours, theirs)
             actions[agent.number] = step.action
@@ -259,11 +256,8 @@ class TeamClient:
             if keep:
                 records.append(step_record(self._frame, now, agent.name,
                                            agent.agent.program, step, self.text))
-        if self._writer is not None:
-            for record in records:
-                self._writer.write(record)
-        if self._recorder is not None:
-            self._recorder.observe(FrameReport(
+        if self._outputs is not None:
+            self._outputs.frame(FrameReport(
                 self._frame, now, (), tuple(steps), tuple(a.name for a in self.agents),
                 self._believed_world(now), merged.packet, tuple(records)))
         self._frame += 1
@@ -309,12 +303,13 @@ class TeamClient:
     def run(self, trace: Path | None = None, record: Path | None = None) -> None:
         """Play until the referee's POST_GAME (or a signal); the trace and the recording
         (rerun) are those of a match, the recording's field as the team saw it."""
-        self._writer = TraceWriter(trace, self.trace_header()) if trace else None
-        if record is not None:
-            from ..match.recording import Recorder
-
-            self._recorder = Recorder(record, self.config, [a.name for a in self.agents],
-                                      f"{Path(self.options.team).name}-{self.options.color}")
+        if trace is not None or record is not None:
+            self._outputs = MatchOutputs()
+            recording = None if record is None else RecordingSpec(
+                record, self.config, tuple(a.name for a in self.agents),
+                f"{Path(self.options.team).name}-{self.options.color}")
+            self._outputs.open(self.text, trace, self.trace_header() if trace else None,
+                               recording, batch_frames=1)
         frame_time = self.config.frame_time
         o = self.options
         print(f"bdi team: {o.team} as {o.color} ready ({o.endpoints})", file=sys.stderr,
@@ -349,11 +344,11 @@ class TeamClient:
                     self._stop_robots()
             self._stop_robots()
         finally:
-            if self._writer is not None:
-                self._writer.close()
-            if self._recorder is not None:
-                self._recorder.close()
-            self.close()
+            try:
+                if self._outputs is not None:
+                    self._outputs.close()
+            finally:
+                self.close()
 
     def stop(self) -> None:
         """End the loop at its next turn (its robots stopped, its files closed)."""
