@@ -43,7 +43,7 @@ from .outputs import BATCH_FRAMES, MatchOutputs, RecordingSpec
 from .statistics import StatisticsCollector
 from .summary import AgentSummary, MatchResult
 from .teams import relative, team_roles
-from .trace import source_hashes, step_record
+from .trace import StepRecords, source_hashes
 
 
 @dataclass
@@ -196,6 +196,8 @@ class Match:
             = {}
         #: what the trace and the recorder print of each symbol, remembered
         self.text = SymbolText()
+        #: the trace's lines of each frame's steps, made only when ``keep_records``
+        self.records = StepRecords(self.text)
         self.keep_records = False
         self.statistics = StatisticsCollector(self.config)
 
@@ -233,9 +235,9 @@ class Match:
             self._count(agent, step)
         records: tuple[dict[str, Any], ...] = ()
         if self.keep_records:
-            records = tuple(step_record(frame.index, frame.time, a.name, a.agent.program, s,
-                                        self.text) for a, s in zip(self.agents, steps,
-                                                                   strict=True))
+            record = self.records.record
+            records = tuple(record(frame.index, frame.time, a.name, a.agent.program, s)
+                            for a, s in zip(self.agents, steps, strict=True))
         report = FrameReport(frame.index, frame.time, frame.events, tuple(steps), self.names,
                              frame.state, frame.packet, records)
         self.statistics.observe(report)

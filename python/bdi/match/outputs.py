@@ -62,12 +62,13 @@ class AgentFrame:
 
 @dataclass(frozen=True)
 class RecordedFrame:
-    """One frame of a match, as plain data (what the writer process is sent)."""
+    """One frame of a match, as plain data (what the writer process is sent; the world, the
+    packet and the events only when it is recorded)."""
 
     index: int
     time: float
     events: tuple[Event, ...]
-    world: WorldState
+    world: WorldState | None
     packet: VisionPacket | None
     agents: tuple[AgentFrame, ...]
 
@@ -86,10 +87,12 @@ class RecordingSpec:
 
 class FrameText:
     """Turns a frame report into a RecordedFrame, printing each symbol once (SymbolText) and
-    each model's beliefs once per model (a robot's model is often the last one's)."""
+    each model's beliefs once per model (a robot's model is often the last one's); with
+    ``world`` False (a trace alone), only what the trace writes."""
 
-    def __init__(self, text: SymbolText) -> None:
+    def __init__(self, text: SymbolText, world: bool = True) -> None:
         self.text = text
+        self.world = world
         self._beliefs: dict[str, tuple[tuple[clingo.Symbol, ...], tuple[str, ...]]] = {}
 
     def _believed(self, name: str, beliefs: tuple[clingo.Symbol, ...] | None,
@@ -105,11 +108,14 @@ class FrameText:
 
     def __call__(self, report: FrameReport) -> RecordedFrame:
         agents = []
+        world = self.world
         for name, step, record in zip(report.agents, report.steps, report.records, strict=True):
             cycle = step.cycle
-            beliefs = None if cycle is None else cycle.deliberation.beliefs
+            beliefs = None if cycle is None or not world else cycle.deliberation.beliefs
             agents.append(AgentFrame(name, record, cycle is not None,
                                      self._believed(name, beliefs), step.latency_ms))
+        if not world:
+            return RecordedFrame(report.index, report.time, (), None, None, tuple(agents))
         return RecordedFrame(report.index, report.time, report.events, report.world,
                              report.packet, tuple(agents))
 
@@ -187,7 +193,7 @@ class MatchOutputs:
             _creatable(trace, "--trace")
         if recording is not None:
             _creatable(recording.path, "--record")
-        self._text = FrameText(text)
+        self._text = FrameText(text, world=recording is not None)
         self._batch = max(1, batch_frames)
         self._send(("open", trace, header, recording))
 

@@ -296,6 +296,7 @@ class Recorder:
         """Take one frame."""
         frame, now = report.index, report.time
         world = report.world
+        assert world is not None, "a recorded frame holds the world"
         ball = world.ball
         point = _flip(ball.x, ball.y)
         self._row("field/ball", "point", frame, now, point=point,

@@ -71,29 +71,64 @@ def cycle_json(program: AgentProgram, cycle: Cycle, text: Text = str) -> dict[st
 _NOTHING: dict[str, Any] = {"reaction": None, "justified": [], "applicable": [], "selected": None}
 
 
+class StepRecords:
+    """The trace's lines of a match's steps (``record(frame, time, agent, program, step)``),
+    each agent's percept and deliberation printed again only when they changed: most frames a
+    robot perceives what it perceived (the same interned atoms) and its model is the last
+    one's (the same Deliberation)."""
+
+    def __init__(self, text: Text = str) -> None:
+        self.text = text
+        self._percepts: dict[str, tuple[tuple[clingo.Symbol, ...], list[str]]] = {}
+        self._deliberations: dict[str, tuple[Deliberation, dict[str, Any]]] = {}
+
+    def _percept(self, agent: str, percept: tuple[clingo.Symbol, ...]) -> list[str]:
+        last = self._percepts.get(agent)
+        if last is not None and last[0] == percept:
+            return last[1]
+        printed = sorted(map(self.text, percept))
+        self._percepts[agent] = (percept, printed)
+        return printed
+
+    def _deliberation(self, agent: str, program: AgentProgram, d: Deliberation,
+                      ) -> dict[str, Any]:
+        last = self._deliberations.get(agent)
+        if last is not None and last[0] is d:
+            return last[1]
+        printed = deliberation_json(program, d, self.text)
+        self._deliberations[agent] = (d, printed)
+        return printed
+
+    def record(self, frame: int, time: float, agent: str, program: AgentProgram, step: Step,
+               ) -> dict[str, Any]:
+        """One line of a trace: what one frame did for one agent."""
+        cycle = step.cycle
+        text = self.text
+        record: dict[str, Any] = {
+            "frame": frame, "time": round(time, 4), "agent": agent, "cycle": step.cycle_number,
+            "percept": self._percept(agent, step.percept),
+            "was_running": _plan(step.was_running, text),
+        }
+        if cycle is not None:
+            record.update(self._deliberation(agent, program, cycle.deliberation))
+            record["running"] = _plan(cycle.running, text)
+            record["sent"] = cycle.sent
+        else:
+            record.update(_NOTHING)
+            record["running"] = _plan(step.running, text)
+            record["sent"] = False
+        record["status"] = step.status
+        record["action"] = str(step.action)
+        record["commanded"] = step.commanded
+        if step.problem:
+            record["problem"] = step.problem
+        return record
+
+
 def step_record(frame: int, time: float, agent: str, program: AgentProgram, step: Step,
                 text: Text = str) -> dict[str, Any]:
-    """One line of a trace: what one frame did for one agent."""
-    cycle = step.cycle
-    record: dict[str, Any] = {
-        "frame": frame, "time": round(time, 4), "agent": agent, "cycle": step.cycle_number,
-        "percept": sorted(text(a) for a in step.percept),
-        "was_running": _plan(step.was_running, text),
-    }
-    if cycle is not None:
-        record.update(deliberation_json(program, cycle.deliberation, text))
-        record["running"] = _plan(cycle.running, text)
-        record["sent"] = cycle.sent
-    else:
-        record.update(_NOTHING)
-        record["running"] = _plan(step.running, text)
-        record["sent"] = False
-    record["status"] = step.status
-    record["action"] = str(step.action)
-    record["commanded"] = step.commanded
-    if step.problem:
-        record["problem"] = step.problem
-    return record
+    """One line of a trace, on its own (a match keeps a StepRecords)."""
+    return StepRecords(text).record(frame, time, agent, program, step)
 
 
 def source_hashes(program: AgentProgram) -> dict[str, str]:

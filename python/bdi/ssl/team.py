@@ -45,7 +45,7 @@ from ..latency import summarize
 from ..match.loop import FrameReport, compile_roles
 from ..match.outputs import MatchOutputs, RecordingSpec
 from ..match.teams import team_roles
-from ..match.trace import source_hashes, step_record
+from ..match.trace import StepRecords, source_hashes
 from ..symbols import SymbolText
 from .codec import (
     Malformed,
@@ -153,6 +153,7 @@ class TeamClient:
         self._geometry: tuple[int, int] | None = None
         self._frame = 0
         self.text = SymbolText()
+        self.records = StepRecords(self.text)  # the trace's lines of the steps
         self._outputs: MatchOutputs | None = None  # the trace's and the recording's writer
         self._poses: dict[int, Pose] = {}  # each robot's last seen pose (the recording's)
         self._vision = receiver(o.vision, o.interface)
@@ -254,8 +255,8 @@ class TeamClient:
             actions[agent.number] = step.action
             steps.append(step)
             if keep:
-                records.append(step_record(self._frame, now, agent.name,
-                                           agent.agent.program, step, self.text))
+                records.append(self.records.record(self._frame, now, agent.name,
+                                                   agent.agent.program, step))
         if self._outputs is not None:
             self._outputs.frame(FrameReport(
                 self._frame, now, (), tuple(steps), tuple(a.name for a in self.agents),
