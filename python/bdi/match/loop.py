@@ -3,8 +3,8 @@
 Each robot gets its own agent (one grounded clingo Control, solved every frame). The loop is a
 table of contents: the camera and the referee (one ``Simulation.step_frame``), restarts, every
 team's world model, every robot's cycle (sense, deliberate, act), its action sent through the
-command server. What a frame did is a ``FrameReport``, which the trace writer and the recorder
-take and nothing else.
+command server. What a frame did is a ``FrameReport``, which the match's outputs take and
+nothing else (outputs.py: the trace and the recording, written by a process of their own).
 """
 
 from __future__ import annotations
