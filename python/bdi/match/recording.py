@@ -381,11 +381,20 @@ class Recorder:
 
     # -- sending
     def flush(self) -> None:
+        #: the index columns of the rows waiting, by their frames: most entities have a row
+        #: at every frame, so most share one pair of columns
+        shared: dict[tuple[int, ...], list[rr.TimeColumn]] = {}
         for path, series in self.series.items():
             if not series.frames:
                 continue
-            indexes = [rr.TimeColumn("cycle", sequence=series.frames),
-                       rr.TimeColumn("sim_time", duration=series.times)]
+            frames = tuple(series.frames)
+            indexes = shared.get(frames)
+            if indexes is None:
+                # nanoseconds as rerun rounds a float's seconds, for the whole column at once
+                nanos = np.rint(np.asarray(series.times) * 1e9).astype(np.int64)
+                indexes = shared[frames] = [
+                    rr.TimeColumn("cycle", sequence=series.frames),
+                    rr.TimeColumn("sim_time", duration=nanos.astype("timedelta64[ns]"))]
             v = series.values
             kind = self.kinds[path]
             if kind == "point":
