@@ -54,7 +54,7 @@ class AgentFrame:
     """One robot at one frame, as the trace and the recording show it."""
 
     name: str
-    record: dict[str, Any]  # the trace's line of its step (trace.step_record)
+    record: dict[str, Any]  # the trace's line of its step (trace.StepRecords)
     deliberated: bool  # False when the percept was refused or the solve overran
     beliefs: tuple[str, ...]  # the actual beliefs of its model, printed (empty if not read)
     latency_ms: float  # its deliberation's wall-clock time

@@ -125,12 +125,6 @@ class StepRecords:
         return record
 
 
-def step_record(frame: int, time: float, agent: str, program: AgentProgram, step: Step,
-                text: Text = str) -> dict[str, Any]:
-    """One line of a trace, on its own (a match keeps a StepRecords)."""
-    return StepRecords(text).record(frame, time, agent, program, step)
-
-
 def source_hashes(program: AgentProgram) -> dict[str, str]:
     """Each file an agent was read from (includes too) and the SHA-256 of its content."""
     return {path: content_hash(path) for path in program.sources}
