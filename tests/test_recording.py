@@ -118,6 +118,13 @@ def test_a_writer_process_that_stops_is_an_error_of_the_match(tmp_path: Path) ->
         outputs.close()
 
 
+def test_an_output_that_cannot_be_created_stops_its_writer_process(tmp_path: Path) -> None:
+    outputs = MatchOutputs()
+    with pytest.raises(BdiError, match="cannot be written"):
+        outputs.open(SymbolText(), tmp_path, {"trace": "bdi match"})  # a folder, not a file
+    assert outputs._process.poll() is not None
+
+
 def test_an_output_that_cannot_be_written_is_said_before_the_match(bdi, tmp_path: Path,
                                                                    ) -> None:
     run = bdi("match", "--halves", "1", "--half-seconds", "1", "--trace", str(tmp_path))

@@ -189,13 +189,17 @@ class MatchOutputs:
              batch_frames: int = BATCH_FRAMES) -> None:
         """What to write: a trace (with its header line) and a recording; ``text`` prints the
         frames' symbols (the match's, shared with its trace records)."""
-        if trace is not None:
-            _creatable(trace, "--trace")
-        if recording is not None:
-            _creatable(recording.path, "--record")
-        self._text = FrameText(text, world=recording is not None)
-        self._batch = max(1, batch_frames)
-        self._send(("open", trace, header, recording))
+        try:
+            if trace is not None:
+                _creatable(trace, "--trace")
+            if recording is not None:
+                _creatable(recording.path, "--record")
+            self._text = FrameText(text, world=recording is not None)
+            self._batch = max(1, batch_frames)
+            self._send(("open", trace, header, recording))
+        except BaseException:
+            self.abandon()  # a writer that was told nothing to write is not left running
+            raise
 
     def frame(self, report: FrameReport) -> None:
         assert self._text is not None, "MatchOutputs.open first"
