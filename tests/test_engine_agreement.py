@@ -71,22 +71,49 @@ def test_multishot_agrees_with_fresh_grounding_on_long_sequences(tmp_path: Path,
 
 
 def test_multishot_never_grounds_again(tmp_path: Path) -> None:
-    """Cycles only assign externals and solve: no grounding, no new atoms."""
+    """Cycles only solve under assumptions: no grounding, no new atoms, and no external
+    assigned (an assignment would update the program: clasp's step transition)."""
     (path,) = _agents(tmp_path, range(7, 8))
     deliberator = Deliberator(compile_agent([path]))
     control = deliberator._control  # the engine's own Control: what a cycle may touch
     atoms_before = len(control.symbolic_atoms)
 
-    def no_grounding(*args: object, **kwargs: object) -> None:
-        raise AssertionError("a cycle grounded the program again")
+    def no_update(*args: object, **kwargs: object) -> None:
+        raise AssertionError("a cycle changed the program")
 
-    control.ground = no_grounding  # type: ignore[method-assign]
-    control.add = no_grounding  # type: ignore[method-assign]
+    control.ground = no_update  # type: ignore[method-assign]
+    control.add = no_update  # type: ignore[method-assign]
+    control.assign_external = no_update  # type: ignore[method-assign]
     space = PerceptSpace(deliberator.agent.program, 7)
     running = None
     for _ in range(200):
         running = deliberator.cycle(space.sample() or [], running).running
     assert len(control.symbolic_atoms) <= atoms_before
+
+
+def test_assumptions_through_the_public_api_give_the_same_models(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    """The array of assumptions handed to clingo's C API directly, and the same assumptions
+    through ``Control.solve`` (what another clingo version gets): the same deliberations, and
+    the array holds every external, true ones positive."""
+    from bdi.engine import assumptions
+
+    agent = compile_agent([PAPER])
+    direct = Deliberator(agent)
+    monkeypatch.setattr(assumptions, "_DIRECT", False)
+    public = Deliberator(agent)
+    space = PerceptSpace(agent.program, 5)
+    rng = random.Random(5)
+    plans = [None, *direct.plans]
+    for _ in range(60):
+        percept, running = space.sample() or [], rng.choice(plans)
+        assert direct.deliberate(percept, running) == public.deliberate(percept, running)
+        held = public._assumptions.assumed()
+        true = {public.sensed[a] for a in percept}
+        if running is not None:
+            true.add(public._plans[running])
+        assert sorted(lit for lit in held if lit > 0) == sorted(true)
+        assert len(held) == len(public.sensed) + len(public.plans)
 
 
 @pytest.mark.parametrize("rules", [100, 1000])

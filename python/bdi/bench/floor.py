@@ -6,6 +6,10 @@ ground program and the same cycles:
   (looking the percept's atoms up, checks, the budget, the Deliberation): the literals of the
   cycles it replays are looked up before it is timed. The engine's cycle is held to a small
   multiple of it.
+* ``BareAssumed``, the floor of the engine's own way: the same Control, its sensed and
+  running externals free, one solve under the percept's assumptions (engine/assumptions.py)
+  and the shown atoms read, with nothing else. The engine solves so since 2026-12-21, so its
+  cycle can be under ``BareClingo``'s; against this one it shows its own overhead.
 * ``SparseAssumptions``, a lever measured against the engine's way: the sensed and running
   externals left free, a domain heuristic deciding them false first, and only the true atoms
   and the running plan passed as assumptions, so that no external is assigned between solves
@@ -21,13 +25,30 @@ from collections.abc import Sequence
 import clingo
 
 from ..compiler import CompiledAgent
-from ..engine.deliberator import assign_changed
+from ..engine.assumptions import PerceptAssumptions
 from ..engine.ground import ground, running_literals, sensed_literals
 from ..engine.results import Deliberation
 from ..engine.solve import ModelReader
 
 Symbol = clingo.Symbol
 REPORT = clingo.Function("_report_inadmissible")
+Literals = tuple[frozenset[int], int | None]
+
+
+def assign_changed(control: clingo.Control, assigned: Literals, wanted: Literals) -> None:
+    """Make the externals hold ``wanted`` where they hold ``assigned``, assigning only those
+    that change: the sensed atoms (their true literals), then the running plan's literal."""
+    (was_true, was_running), (true, running) = assigned, wanted
+    assign = control.assign_external
+    for literal in was_true - true:
+        assign(literal, False)
+    for literal in true - was_true:
+        assign(literal, True)
+    if running != was_running:
+        if was_running is not None:
+            assign(was_running, False)
+        if running is not None:
+            assign(running, True)
 
 
 class BareClingo:
@@ -58,6 +79,23 @@ class BareClingo:
         self._true, self._running = true, plan
         found: list[list[Symbol]] = []
         self.control.solve(on_model=lambda model: found.append(list(model.symbols(shown=True))))
+        return found[-1] if found else []
+
+
+class BareAssumed(BareClingo):
+    """clingo's own solve under the percept's assumptions + read, on the engine's program."""
+
+    def __init__(self, agent: CompiledAgent) -> None:
+        super().__init__(agent)
+        self.assumptions = PerceptAssumptions(
+            self.control, [*self.sensed.values(), *self.plans.values()])
+
+    def deliberate(self, percept: Sequence[Symbol], running: Symbol | None) -> list[Symbol]:
+        known = self._literals.get(id(percept))
+        true = known[1] if known is not None and known[0] is percept else self._lookup(percept)
+        self.assumptions.hold((true, None if running is None else self.plans[running]))
+        found: list[list[Symbol]] = []
+        self.assumptions.solve(lambda model: found.append(list(model.symbols(shown=True))))
         return found[-1] if found else []
 
 

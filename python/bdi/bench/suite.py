@@ -60,7 +60,7 @@ from ..tools.reference.process import PrologError, PrologProcess
 from ..tools.reference.translate import Tabling
 from ..tools.space import PerceptSpace
 from .common import interleaved, latency, synthetic_agent
-from .floor import BareClingo, SparseAssumptions
+from .floor import BareAssumed, BareClingo, SparseAssumptions
 
 Symbol = clingo.Symbol
 Cycles = list[tuple[tuple[Symbol, ...], Symbol | None]]
@@ -147,10 +147,12 @@ def league_cycles(seed: int, seconds: float, league: str = "paper", players: int
 def _engine_and_floor(agent: CompiledAgent, cycles: Cycles, config: BenchConfig,
                       ) -> dict[str, Any]:
     replay = [cycles[i % len(cycles)] for i in range(config.warmup + config.cycles)]
-    engine, bare = Deliberator(agent), BareClingo(agent)
+    engine, bare, assumed = Deliberator(agent), BareClingo(agent), BareAssumed(agent)
     bare.prepare(replay)
+    assumed.prepare(replay)
     lat = interleaved({"multishot-aggregate": lambda i: engine.deliberate(*replay[i]),
-                       "clingo-bare": lambda i: bare.deliberate(*replay[i])},
+                       "clingo-bare": lambda i: bare.deliberate(*replay[i]),
+                       "clingo-bare-assumed": lambda i: assumed.deliberate(*replay[i])},
                       config.cycles, config.warmup)
     return {name: _figure(figure) for name, figure in lat.items()}
 
@@ -185,9 +187,11 @@ def measure_variants(agent: CompiledAgent, cycles: Cycles, config: BenchConfig,
         deliberator = Deliberator(compile_agent(list(agent.program.files), selection))
         steps[f"multishot-{selection.value}"] = \
             lambda i, d=deliberator: d.deliberate(*replay[i])  # type: ignore[misc]
-    bare, sparse = BareClingo(agent), SparseAssumptions(agent)
+    bare, assumed, sparse = BareClingo(agent), BareAssumed(agent), SparseAssumptions(agent)
     bare.prepare(replay)
+    assumed.prepare(replay)
     steps["clingo-bare"] = lambda i: bare.deliberate(*replay[i])
+    steps["clingo-bare-assumed"] = lambda i: assumed.deliberate(*replay[i])
     steps["multishot-sparse"] = lambda i: sparse.deliberate(*replay[i])
     for name, lat in interleaved(steps, config.cycles, config.warmup).items():
         row[name] = _figure(lat)
@@ -457,7 +461,8 @@ def bench_tournament(config: BenchConfig) -> dict[str, Any]:
 # --------------------------------------------------------------------------- the report
 
 
-VARIANTS = ("multishot-aggregate", "clingo-bare", "multishot-sparse", "multishot-optimize",
+VARIANTS = ("multishot-aggregate", "clingo-bare", "clingo-bare-assumed", "multishot-sparse",
+            "multishot-optimize",
             "fresh-control", "prolog-inside", "prolog-roundtrip", "prolog-tabled",
             "prolog-incremental")
 
@@ -493,12 +498,13 @@ def table(results: dict[str, Any]) -> str:
             "frame")
     ssl = results["ssl_agents"]
     add("")
-    add("ssl-b, 6 against 6 at 60 fps: per-cycle latency, median / p99 in ms (engine, and "
-        "clingo's bare cycle)")
+    add("ssl-b, 6 against 6 at 60 fps: per-cycle latency, median / p99 in ms (engine, "
+        "clingo's bare cycle, and clingo's bare cycle under the engine's assumptions)")
     for name, row in ssl["agents"].items():
-        e, b = row["multishot-aggregate"], row["clingo-bare"]
+        e, b, a = row["multishot-aggregate"], row["clingo-bare"], row["clingo-bare-assumed"]
         add(f"  {name:<26} {e['median_ms']:.3f}/{e['p99_ms']:.3f}   bare "
-            f"{b['median_ms']:.3f}/{b['p99_ms']:.3f}")
+            f"{b['median_ms']:.3f}/{b['p99_ms']:.3f}   assumed "
+            f"{a['median_ms']:.3f}/{a['p99_ms']:.3f}")
     add(f"  12 agents deliberate in {ssl['sum_median_ms']:.3f} ms median, "
         f"{ssl['sum_p99_ms']:.3f} ms summed p99 = {ssl['share_of_60hz_frame_p99']:.1%} of a "
         "60 Hz frame")
@@ -605,6 +611,13 @@ def goals(results: dict[str, Any]) -> list[dict[str, Any]]:
     found.append({"goal": "the engine's cycle at most 1.10x clingo's bare assign + solve + "
                           "read on the same program (medians, every agent of both leagues)",
                   "value": f"worst {floor:.2f}x", "met": floor <= 1.10})
+    own = max([v["ratio_to_multishot"]["clingo-bare-assumed"]["median"] ** -1
+               for v in results["agents"].values()]
+              + [row["multishot-aggregate"]["median_ms"] / row["clingo-bare-assumed"]["median_ms"]
+                 for row in results["ssl_agents"]["agents"].values()])
+    found.append({"goal": "the engine's cycle at most 1.10x clingo's bare solve + read under "
+                          "the same assumptions (its own way's floor; medians, every agent)",
+                  "value": f"worst {own:.2f}x", "met": own <= 1.10})
     fresh = min(v["ratio_to_multishot"]["fresh-control"]["median"]
                 for v in results["agents"].values())
     found.append({"goal": "multishot at least 10x faster than a fresh Control",

@@ -2,9 +2,11 @@
 
 Every cycle (section 4.4 of the paper) only assigns externals and solves:
 
-1. *update perceived elements*: the sensed atoms that changed since the last cycle, and the
-   running plan the executive layer passes in, are assigned as externals (nothing is grounded
-   again);
+1. *update perceived elements*: the sensed atoms and the running plan the executive layer
+   passes in are the externals of the ground program, and every solve is given all of them
+   as assumptions, true or false, the entries of the atoms that changed since the last cycle
+   rewritten (assumptions.py; nothing is grounded again, and the program is never updated
+   between cycles);
 2.-5. one solve: the stable model holds the applicable reactive rules, the justified desires
    (Def. 4), the applicable intentions (Def. 6) and the selected plan;
 6. the cycle says which plan is to run next: a selected plan equal to the running one is not
@@ -24,6 +26,7 @@ import clingo
 from ..compiler import CompiledAgent, Selection
 from ..errors import Diagnostic
 from ..symbols import SymbolMap
+from .assumptions import Literals, PerceptAssumptions
 from .budget import Budget, ConflictBudget, Overrun, SolveWatchdog, WallClockBudget
 from .ground import ground, running_literals, sensed_literals
 from .percept_errors import Inadmissible, NoStableModel, UnknownAtoms, UnknownRunningPlan
@@ -31,23 +34,6 @@ from .results import Cycle, Deliberation, EngineStats
 from .solve import BeliefReader, ModelReader, ShownAtoms, read_model, solve
 
 Symbol = clingo.Symbol
-Literals = tuple[frozenset[int], int | None]
-
-
-def assign_changed(control: clingo.Control, assigned: Literals, wanted: Literals) -> None:
-    """Make the externals hold ``wanted`` where they hold ``assigned``, assigning only those
-    that change: the sensed atoms (their true literals), then the running plan's literal."""
-    (was_true, was_running), (true, running) = assigned, wanted
-    assign = control.assign_external
-    for literal in was_true - true:
-        assign(literal, False)
-    for literal in true - was_true:
-        assign(literal, True)
-    if running != was_running:
-        if was_running is not None:
-            assign(was_running, False)
-        if running is not None:
-            assign(running, True)
 
 
 class Deliberator:
@@ -94,11 +80,12 @@ class Deliberator:
         self._report = clingo.Function("_report_inadmissible")
         self._control.assign_external(self._report, False)
         self._reader = ModelReader(self._plans)
-        self._true: frozenset[int] = frozenset()
+        #: the percept and the running plan every solve assumes
+        self._assumptions = PerceptAssumptions(
+            self._control, [*self._sensed.values(), *self._plans.values()])
         #: the last percept whose literals were looked up, and those literals
         self._last_percept: list[Symbol] = []
         self._last_true: frozenset[int] = frozenset()
-        self._running_literal: int | None = None
         #: the literals of the last cycle that solved, and its deliberation (the stable model
         #: depends on the literals alone, so it stays right whatever was assigned since)
         self._last: tuple[Literals, Deliberation] | None = None
@@ -163,10 +150,9 @@ class Deliberator:
                 raise UnknownRunningPlan(running)
         return true, running_literal
 
-    def _assign(self, literals: Literals) -> None:
-        """Assign the externals that changed: sensed atoms, then the running plan."""
-        assign_changed(self._control, (self._true, self._running_literal), literals)
-        self._true, self._running_literal = literals
+    def _assume(self, literals: Literals) -> None:
+        """What the next solves assume: these sensed atoms true, this plan running."""
+        self._assumptions.hold(literals)
 
     # -- steps 2 to 5
     def _began(self) -> float | None:
@@ -206,7 +192,8 @@ class Deliberator:
     def _solve_once(self, beliefs: BeliefReader | None, began: float | None,
                     deadline: float | None,
                     ) -> ShownAtoms | None:
-        shown, result = solve(self._control, beliefs, deadline, self._watchdog)
+        shown, result = solve(self._control, beliefs, deadline, self._watchdog,
+                              self._assumptions)
         budget = self._budget
         if isinstance(budget, WallClockBudget) and began is not None and deadline is not None:
             if result.interrupted or time.perf_counter() > deadline:
@@ -228,7 +215,7 @@ class Deliberator:
         selection, for a percept and a running plan (the actual beliefs too, if asked)."""
         began = self._began()
         try:
-            self._assign(self._literals(list(percept), running))
+            self._assume(self._literals(list(percept), running))
             return self._solve(self._belief_reader(True) if with_beliefs else None, began)
         finally:
             self._extra_cost = 0
@@ -245,7 +232,7 @@ class Deliberator:
                 deliberation, solved = last[1], False
                 self._reused += 1
             else:
-                self._assign(literals)
+                self._assume(literals)
                 reader = self._belief_reader(False) if self._beliefs else None
                 deliberation, solved = self._solve(reader, began), True
                 self._last = (literals, deliberation)

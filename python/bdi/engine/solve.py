@@ -9,6 +9,7 @@ from typing import Any
 import clingo
 
 from ..language.syntax import INTERNAL_PREFIX, RUNNING
+from .assumptions import PerceptAssumptions
 from .budget import SolveWatchdog
 from .results import Applicable, Deliberation, Justified, Reaction, Selected, Violation
 
@@ -58,24 +59,31 @@ def _in_rank_order(ranked: list[tuple[int, Symbol]]) -> tuple[Symbol, ...]:
 
 def solve(control: clingo.Control, beliefs: BeliefReader | None = None,
           deadline: float | None = None, watchdog: SolveWatchdog | None = None,
+          assumptions: PerceptAssumptions | None = None,
           ) -> tuple[ShownAtoms | None, clingo.SolveResult]:
     """The shown atoms of the (optimal) model, and its actual beliefs if a reader is given
     (None when there is no model), with clingo's result. With a ``deadline``
-    (``time.perf_counter()`` seconds), the ``watchdog`` interrupts the solve past it."""
+    (``time.perf_counter()`` seconds), the ``watchdog`` interrupts the solve past it; under
+    ``assumptions``, the percept and running plan they hold (assumptions.py)."""
     found: list[ShownAtoms] = []
 
     def on_model(model: clingo.Model) -> None:
         found.append((model.symbols(shown=True),  # read only if the memo has it not
                       None if beliefs is None else beliefs.read(model)))
 
+    def run() -> clingo.SolveResult:
+        if assumptions is None:
+            return control.solve(on_model=on_model)
+        return assumptions.solve(on_model)
+
     if deadline is not None and watchdog is not None:
         watchdog.arm(control, deadline)
         try:
-            result = control.solve(on_model=on_model)
+            result = run()
         finally:
             watchdog.disarm()
     else:
-        result = control.solve(on_model=on_model)
+        result = run()
     return (found[-1] if found else None), result  # with optimisation, the last is optimal
 
 

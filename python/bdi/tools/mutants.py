@@ -6,7 +6,7 @@ semantics?
 
 Each mutant is one single-point change to the semantics: to the Prolog reference
 (specs/reference.pl), to an encoding file (both selection encodings), or to the engine's
-multi-shot bookkeeping (python/bdi/engine/deliberator.py, solve.py). It is applied to a scratch
+multi-shot bookkeeping (python/bdi/engine/assumptions.py, solve.py). It is applied to a scratch
 copy of the project, and `bdi compare --generated N` runs there (with ``--tests``, the semantic
 tests too). A mutant is killed when the comparison reports a disagreement (exit code 1) or the
 check fails; one that every check passes has survived, and means the comparison cannot tell that
@@ -51,7 +51,7 @@ AGGREGATE = "asp/engine/select-aggregate.lp"
 OPTIMIZE = "asp/engine/select-optimize.lp"
 RUNNING = "asp/engine/running.lp"
 ADMISSIBLE = "asp/engine/admissible.lp"
-DELIBERATOR = "python/bdi/engine/deliberator.py"
+ASSUMPTIONS = "python/bdi/engine/assumptions.py"
 SOLVE = "python/bdi/engine/solve.py"
 
 CATALOGUE: tuple[Mutant, ...] = (
@@ -167,17 +167,17 @@ CATALOGUE: tuple[Mutant, ...] = (
            ((":- _inadmissible(_, _), not _report_inadmissible.", ""),),
            "the constraints of admissible perceptions are not enforced"),
     # ---- the engine's multi-shot bookkeeping
-    Mutant("running-ignored", "multi-shot", DELIBERATOR,
-           (("            if running_literal is not None:\n                assign(running_literal, "
-             "True)", "            if False:\n                assign(running_literal, True)"),),
-           "the running plan is never assigned: running-plan preconditions never hold"),
-    Mutant("stale-percept", "multi-shot", DELIBERATOR,
-           (("        for literal in self._true - true:\n            assign(literal, False)\n",
-             ""),),
+    Mutant("running-ignored", "multi-shot", ASSUMPTIONS,
+           (("            if running is not None:\n                array[slot[running]] = running",
+             "            if False:\n                array[slot[running]] = running"),),
+           "the running plan is never assumed true: running-plan preconditions never hold"),
+    Mutant("stale-percept", "multi-shot", ASSUMPTIONS,
+           (("        for literal in was_true - true:\n"
+             "            array[slot[literal]] = -literal\n", ""),),
            "atoms of earlier percepts stay true"),
-    Mutant("old-running-kept", "multi-shot", DELIBERATOR,
-           (("            if self._running_literal is not None:\n"
-             "                assign(self._running_literal, False)\n", ""),),
+    Mutant("old-running-kept", "multi-shot", ASSUMPTIONS,
+           (("            if was_running is not None:\n"
+             "                array[slot[was_running]] = -was_running\n", ""),),
            "the old running plan stays true when the plan changes"),
     Mutant("string-term-order", "multi-shot", SOLVE,
            (("self._plan_rank = {p: i for i, p in enumerate(sorted(plans))}",
