@@ -1,6 +1,6 @@
 """The multi-shot deliberation engine: one clingo Control per agent, grounded once.
 
-Every cycle (section 4.4 of the paper) only assigns externals and solves:
+Every cycle (section 4.4 of the paper) only solves, under the percept's assumptions:
 
 1. *update perceived elements*: the sensed atoms and the running plan the executive layer
    passes in are the externals of the ground program, and every solve is given all of them
@@ -87,7 +87,7 @@ class Deliberator:
         self._last_percept: list[Symbol] = []
         self._last_true: frozenset[int] = frozenset()
         #: the literals of the last cycle that solved, and its deliberation (the stable model
-        #: depends on the literals alone, so it stays right whatever was assigned since)
+        #: depends on the literals alone, so it stays right whatever was assumed since)
         self._last: tuple[Literals, Deliberation] | None = None
         self._cycles = self._solved = self._reused = 0
 
