@@ -1,12 +1,12 @@
 """The percept and the running plan as the assumptions of every solve.
 
 The sensed atoms and the running plan are externals of the ground program. Assigning an
-external changes the program, and the solve after it pays clasp's step transition (the next
-step's program prepared again: 9 ms a cycle for the 1,000-rule synthetic agent, a sixth of a
-team agent's cycle). clasp passes the values of assigned externals to its search as
-assumptions anyway, so the engine leaves these externals free and hands every one of them to
-each solve as an assumption itself, positive when the atom is true, negative when it is false:
-the same stable models, with no program update between cycles.
+external changes the program, and the first assignment after a solve pays clasp's step
+transition (9 ms of a 38-ms cycle for the 1,000-rule synthetic agent; team agents' cycles are
+5 to 20% shorter without it: README, the levers of issue 22). clasp itself takes the values of
+assigned externals as assumptions of its search, so the engine leaves these externals free and
+hands every one of them to each solve as an assumption, positive when the atom is true,
+negative when it is false: the same stable models, with no program update between cycles.
 
 The assumptions are one C array of program literals, one entry per external, patched where the
 percept or the running plan changed (a cycle touches only what changed, as assigning did) and
