@@ -34,6 +34,14 @@ Reactive rule R, `reaction(P) :- Guard.`, has a guard that holds.
 #defined _reaction_rule/2.
 
 %*
+#_last_rule(N)
+A fact: N is the number of intention and reactive rules, the highest RuleIndex
+(0 when there are none). It bounds the chain of rule indexes along which the
+aggregate selection finds the earliest applicable rule (select-aggregate.lp).
+*%
+#defined _last_rule/1.
+
+%*
 #_inadmissible(C, Vars)
 The body of admissible-perception constraint C holds for the variable bindings
 Vars (a tuple, in order of first appearance): the percept cannot occur.

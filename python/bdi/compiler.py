@@ -10,7 +10,8 @@ clingo's messages (unsafe variables, undefined atoms) point at the user's file, 
 
 ``_desire(K)`` is added when K has variables: they are then bound by the justified desires, as
 in ``intention(mark(X), goto(X)) :- ...``. Facts, inference rules and ``#external``
-declarations pass through unchanged. The encoding (``asp/engine/bdi.lp`` and the files it
+declarations pass through unchanged; the number of intention and reactive rules is added as
+the fact ``_last_rule(N).``. The encoding (``asp/engine/bdi.lp`` and the files it
 includes) does the rest; this module is the only place that loads it, for the engine, the
 checker and ``bdi explain`` alike.
 """
@@ -45,6 +46,10 @@ DEFAULT_SELECTION = Selection.AGGREGATE
 #: needs about 2,000, a synthetic agent of 1,000 rules about 60,000 (`make bench`);
 #: `--ground-limit` changes it.
 DEFAULT_GROUND_LIMIT = 200_000
+
+
+#: where the statements the compiler adds of its own come from (none of the user's)
+_NOWHERE = ast.Location(ast.Position("<compiler>", 1, 1), ast.Position("<compiler>", 1, 1))
 
 
 def _function(loc: ast.Location, name: str, args: Sequence[ast.AST]) -> ast.AST:
@@ -88,6 +93,9 @@ def rewrite(program: AgentProgram) -> list[ast.AST]:
         if variables_in(r.goal):
             body.append(_atom(loc, "_desire", [r.goal]))
         out.append(_rule(loc, "_intention_rule", [_number(loc, r.index), r.goal, r.plan], body))
+    # the number of intention and reactive rules, which bounds the aggregate selection's
+    # chain of rule indexes (interface.lp)
+    out.append(_rule(_NOWHERE, "_last_rule", [_number(_NOWHERE, len(program.intentions))], []))
     return out
 
 
