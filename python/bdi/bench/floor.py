@@ -25,14 +25,13 @@ from collections.abc import Sequence
 import clingo
 
 from ..compiler import CompiledAgent
-from ..engine.assumptions import PerceptAssumptions
+from ..engine.assumptions import Literals, PerceptAssumptions
 from ..engine.ground import ground, running_literals, sensed_literals
 from ..engine.results import Deliberation
 from ..engine.solve import ModelReader
 
 Symbol = clingo.Symbol
 REPORT = clingo.Function("_report_inadmissible")
-Literals = tuple[frozenset[int], int | None]
 
 
 def assign_changed(control: clingo.Control, assigned: Literals, wanted: Literals) -> None:
@@ -71,9 +70,13 @@ class BareClingo:
     def _lookup(self, percept: Sequence[Symbol]) -> frozenset[int]:
         return frozenset(self.sensed[atom] for atom in percept)
 
-    def deliberate(self, percept: Sequence[Symbol], running: Symbol | None) -> list[Symbol]:
+    def _percept_literals(self, percept: Sequence[Symbol]) -> frozenset[int]:
+        """The literals of a percept's atoms: prepared, or looked up now."""
         known = self._literals.get(id(percept))
-        true = known[1] if known is not None and known[0] is percept else self._lookup(percept)
+        return known[1] if known is not None and known[0] is percept else self._lookup(percept)
+
+    def deliberate(self, percept: Sequence[Symbol], running: Symbol | None) -> list[Symbol]:
+        true = self._percept_literals(percept)
         plan = None if running is None else self.plans[running]
         assign_changed(self.control, (self._true, self._running), (true, plan))
         self._true, self._running = true, plan
@@ -91,9 +94,8 @@ class BareAssumed(BareClingo):
             self.control, [*self.sensed.values(), *self.plans.values()])
 
     def deliberate(self, percept: Sequence[Symbol], running: Symbol | None) -> list[Symbol]:
-        known = self._literals.get(id(percept))
-        true = known[1] if known is not None and known[0] is percept else self._lookup(percept)
-        self.assumptions.hold((true, None if running is None else self.plans[running]))
+        plan = None if running is None else self.plans[running]
+        self.assumptions.hold((self._percept_literals(percept), plan))
         found: list[list[Symbol]] = []
         self.assumptions.solve(lambda model: found.append(list(model.symbols(shown=True))))
         return found[-1] if found else []

@@ -586,6 +586,15 @@ def anchor_goals(big: dict[str, Any]) -> list[dict[str, Any]]:
     return found
 
 
+def _worst_over(results: dict[str, Any], floor: str) -> float:
+    """The engine's median over a floor's, at its worst over every agent of both leagues."""
+    worst: float = max([v["ratio_to_multishot"][floor]["median"] ** -1
+                        for v in results["agents"].values()]
+                       + [row["multishot-aggregate"]["median_ms"] / row[floor]["median_ms"]
+                          for row in results["ssl_agents"]["agents"].values()])
+    return worst
+
+
 def goals(results: dict[str, Any]) -> list[dict[str, Any]]:
     found = []
     teams = {k: v for k, v in results["agents"].items() if not k.startswith("examples/")}
@@ -604,17 +613,11 @@ def goals(results: dict[str, Any]) -> list[dict[str, Any]]:
                       "met": big["prolog"].startswith("no cycle")})
     if big is not None:
         found.extend(anchor_goals(big))
-    floor = max([v["ratio_to_multishot"]["clingo-bare"]["median"] ** -1
-                 for v in results["agents"].values()]
-                + [row["multishot-aggregate"]["median_ms"] / row["clingo-bare"]["median_ms"]
-                   for row in results["ssl_agents"]["agents"].values()])
+    floor = _worst_over(results, "clingo-bare")
     found.append({"goal": "the engine's cycle at most 1.10x clingo's bare assign + solve + "
                           "read on the same program (medians, every agent of both leagues)",
                   "value": f"worst {floor:.2f}x", "met": floor <= 1.10})
-    own = max([v["ratio_to_multishot"]["clingo-bare-assumed"]["median"] ** -1
-               for v in results["agents"].values()]
-              + [row["multishot-aggregate"]["median_ms"] / row["clingo-bare-assumed"]["median_ms"]
-                 for row in results["ssl_agents"]["agents"].values()])
+    own = _worst_over(results, "clingo-bare-assumed")
     found.append({"goal": "the engine's cycle at most 1.10x clingo's bare solve + read under "
                           "the same assumptions (its own way's floor; medians, every agent)",
                   "value": f"worst {own:.2f}x", "met": own <= 1.10})

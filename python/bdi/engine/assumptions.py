@@ -53,16 +53,9 @@ class PerceptAssumptions:
         self._count = len(ordered)
         initial = [-literal for literal in ordered]  # nothing true, no plan running
         self._direct = _DIRECT
-        self._array: Any = (_ffi.new("clingo_literal_t[]", max(self._count, 1))
-                            if self._direct else initial)
-        for i, literal in enumerate(initial):
-            self._array[i] = literal
+        self._array: Any = (_ffi.new("clingo_literal_t[]", initial or [0]) if self._direct
+                            else initial)
         self._held: Literals = (frozenset(), None)
-
-    @property
-    def held(self) -> Literals:
-        """What the assumptions say now."""
-        return self._held
 
     def assumed(self) -> list[int]:
         """The assumptions as a list of literals (what a solve is given)."""
