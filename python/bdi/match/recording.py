@@ -33,14 +33,15 @@ Timelines: ``cycle`` (the frame, a sequence) and ``sim_time`` (simulated seconds
 from __future__ import annotations
 
 import functools
+import itertools
 import math
 from collections import defaultdict
 from collections.abc import Sequence
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+import pyarrow as pa  # type: ignore[import-untyped]  # rerun's columns (rerun-sdk needs it)
 import rerun as rr
 import rerun.blueprint as rrb
 
@@ -131,24 +132,54 @@ def robot_outline(x: float, y: float, theta: float, size: float) -> list[tuple[f
     return [_flip(x + c * px - s * py, y + s * px + c * py) for px, py in local]
 
 
-@dataclass
+_STRIPS = rr.components.LineStrip2DBatch._ARROW_DATATYPE
+_POSITIONS = rr.components.Position2DBatch._ARROW_DATATYPE
+
+
+def _positions_column(points: list[tuple[float, float]]) -> pa.Array:
+    """Points as rerun's column of 2D positions, made at once: rerun's own conversion goes
+    point by point."""
+    flat = np.fromiter(itertools.chain.from_iterable(points), np.float32, 2 * len(points))
+    return pa.FixedSizeListArray.from_arrays(pa.array(flat), type=_POSITIONS)
+
+
+def _strips_column(strips: list[list[tuple[float, float]]]) -> pa.Array:
+    """Line strips as rerun's column of them, made at once (rerun converts strip by strip, a
+    fifth of a recording's time)."""
+    offsets = np.zeros(len(strips) + 1, np.int32)
+    np.cumsum(np.fromiter(map(len, strips), np.int32, len(strips)), out=offsets[1:])
+    return pa.ListArray.from_arrays(pa.array(offsets),
+                                    _positions_column(list(itertools.chain.from_iterable(strips))),
+                                    type=_STRIPS)
+
+
+#: the columns of each kind of entity, in the order ``Recorder._row`` takes their values
+COLUMNS = {"point": ("point", "radius", "colour", "label"), "strip": ("strip", "colour"),
+           "robot": ("strip", "colour", "mind"), "text": ("text", "level"),
+           "document": ("text",), "scalar": ("value",)}
+
+
 class _Series:
-    """One entity's rows, waiting to be sent."""
+    """One entity's rows, waiting to be sent: a list per column of its kind."""
 
-    frames: list[int] = field(default_factory=list)
-    times: list[float] = field(default_factory=list)
-    values: dict[str, list[Any]] = field(default_factory=lambda: defaultdict(list))
+    def __init__(self, kind: str) -> None:
+        self.kind = kind
+        self.frames: list[int] = []
+        self.times: list[float] = []
+        self.values: dict[str, list[Any]] = {name: [] for name in COLUMNS[kind]}
+        self._columns = tuple(self.values.values())
 
-    def add(self, frame: int, time: float, **values: Any) -> None:
+    def add(self, frame: int, time: float, values: tuple[Any, ...]) -> None:
         self.frames.append(frame)
         self.times.append(time)
-        for key, value in values.items():
-            self.values[key].append(value)
+        for column, value in zip(self._columns, values, strict=True):
+            column.append(value)
 
     def clear(self) -> None:
         self.frames.clear()
         self.times.clear()
-        self.values.clear()
+        for column in self._columns:
+            column.clear()
 
 
 def blueprint(agents: Sequence[str], duration: float) -> rrb.Blueprint:
@@ -271,17 +302,19 @@ class Recorder:
                      static=True)
         for agent in agents:
             self.rec.log(f"latency/{agent}", rr.SeriesLines(names=agent), static=True)
-        self.series: dict[str, _Series] = defaultdict(_Series)
-        self.kinds: dict[str, str] = {}
+        self.series: dict[str, _Series] = {}
         self.trails: dict[str, list[tuple[float, float]]] = defaultdict(list)
         self.desires: dict[str, dict[str, float]] = defaultdict(dict)
         self.pending = 0
         self.minds: dict[str, tuple[tuple[Any, ...], dict[str, str]]] = {}
 
     # -- gathering
-    def _row(self, path: str, kind: str, frame: int, time: float, **values: Any) -> None:
-        self.kinds[path] = kind
-        self.series[path].add(frame, time, **values)
+    def _row(self, path: str, kind: str, frame: int, time: float, *values: Any) -> None:
+        """One row of an entity: the values of its kind's COLUMNS, in their order."""
+        series = self.series.get(path)
+        if series is None:
+            series = self.series[path] = _Series(kind)
+        series.add(frame, time, values)
 
     def _trail(self, path: str, frame: int, time: float, point: tuple[float, float],
                colour: tuple[int, int, int]) -> None:
@@ -289,8 +322,7 @@ class Recorder:
         trail.append(point)
         if len(trail) > TRAIL_FRAMES:
             del trail[0]
-        self._row(path + "/trail", "strip", frame, time, strip=[*trail[::3], point],
-                  colour=colour)
+        self._row(path + "/trail", "strip", frame, time, [*trail[::3], point], colour)
 
     def observe(self, report: RecordedFrame) -> None:
         """Take one frame."""
@@ -299,8 +331,8 @@ class Recorder:
         assert world is not None, "a recorded frame holds the world"
         ball = world.ball
         point = _flip(ball.x, ball.y)
-        self._row("field/ball", "point", frame, now, point=point,
-                  radius=self.config.ball.radius, colour=BALL_COLOUR, label="")
+        self._row("field/ball", "point", frame, now, point, self.config.ball.radius,
+                  BALL_COLOUR, "")
         self._trail("field/ball", frame, now, point, BALL_COLOUR)
         robot = self.config.robot
         size = robot.size if isinstance(robot, RobotConfig) else 2 * robot.radius
@@ -312,35 +344,31 @@ class Recorder:
             colour = TEAM_COLOURS[team]
             mind = self._mind_of(agent)
             self._row(f"field/robots/{name}", "robot", frame, now,
-                      strip=robot_outline(pose.x, pose.y, pose.theta, size), colour=colour,
-                      mind=mind["document"])
+                      robot_outline(pose.x, pose.y, pose.theta, size), colour, mind["document"])
             side = 1.0 if team == "blue" else -1.0
             self._row(f"field/labels/{name}", "point", frame, now,
-                      point=_flip(pose.x, pose.y + side * LABEL_OFFSET), radius=0.001,
-                      colour=colour, label=f"{team[0]}{number} {mind['headline']}")
+                      _flip(pose.x, pose.y + side * LABEL_OFFSET), 0.001, colour,
+                      f"{team[0]}{number} {mind['headline']}")
             self._trail(f"field/robots/{name}", frame, now, _flip(pose.x, pose.y), colour)
             level = "INFO" if agent.deliberated else "WARN"
             for part in ("decision", "desires"):
-                self._row(f"minds/{name}/log/{part}", "text", frame, now, text=mind[part],
-                          level=level)
-            self._row(f"minds/{name}/mind", "document", frame, now, text=mind["document"])
-            self._row(f"latency/{name}", "scalar", frame, now, value=agent.latency_ms)
+                self._row(f"minds/{name}/log/{part}", "text", frame, now, mind[part], level)
+            self._row(f"minds/{name}/mind", "document", frame, now, mind["document"])
+            self._row(f"latency/{name}", "scalar", frame, now, agent.latency_ms)
             self._importance(name, agent.record, frame, now)
         packet = report.packet
         if packet is not None and self._noisy():
             if packet.ball is not None:
                 self._row("field/vision/ball", "point", frame, now,
-                          point=_flip(packet.ball.x, packet.ball.y), radius=0.012,
-                          colour=(255, 255, 255), label="")
+                          _flip(packet.ball.x, packet.ball.y), 0.012, (255, 255, 255), "")
             for r in packet.robots:
                 self._row(f"field/vision/robots/{r.team}/{r.number}", "point", frame, now,
-                          point=_flip(r.x, r.y), radius=0.015, colour=(255, 255, 255),
-                          label="")
+                          _flip(r.x, r.y), 0.015, (255, 255, 255), "")
         for event in report.events:
             self._row("events", "text", frame, now,
-                      text=f"{event.kind}" + (f" {event.team}" if event.team else "")
+                      f"{event.kind}" + (f" {event.team}" if event.team else "")
                       + (f": {event.detail}" if event.detail else ""),
-                      level="INFO" if event.kind != "goal" else "WARN")
+                      "INFO" if event.kind != "goal" else "WARN")
         self.pending += 1
         if self.pending >= self.flush_frames:
             self.flush()
@@ -372,7 +400,7 @@ class Recorder:
         known.update(now_justified)
         for desire in known:
             self._row(f"importance/{name}/{desire}", "scalar", frame, now,
-                      value=now_justified.get(desire, math.nan))
+                      now_justified.get(desire, math.nan))
 
     def _noisy(self) -> bool:
         v = self.config.vision
@@ -395,15 +423,15 @@ class Recorder:
                 indexes = shared[frames] = [
                     rr.TimeColumn("cycle", sequence=series.frames),
                     rr.TimeColumn("sim_time", duration=nanos.astype("timedelta64[ns]"))]
-            v = series.values
-            kind = self.kinds[path]
+            v, kind = series.values, series.kind
             if kind == "point":
-                columns: Any = rr.Points2D.columns(positions=v["point"], radii=v["radius"],
-                                                   colors=v["colour"])
+                columns: Any = rr.Points2D.columns(positions=_positions_column(v["point"]),
+                                                   radii=v["radius"], colors=v["colour"])
                 if any(v["label"]):
                     columns = [*columns, *rr.Points2D.columns(labels=v["label"])]
             elif kind in ("strip", "robot"):
-                columns = rr.LineStrips2D.columns(strips=v["strip"], colors=v["colour"],
+                columns = rr.LineStrips2D.columns(strips=_strips_column(v["strip"]),
+                                                  colors=v["colour"],
                                                   radii=[0.004] * len(series.frames),
                                                   ).partition([1] * len(series.frames))
                 if kind == "robot":
