@@ -9,9 +9,11 @@ import random
 from pathlib import Path
 
 import pytest
+from clingo import Symbol
 
-from bdi.compiler import Selection, compile_agent
+from bdi.compiler import CompiledAgent, Selection, compile_agent
 from bdi.engine import Deliberator, deliberate_fresh
+from bdi.engine.deliberator import REUSED_MODELS
 from bdi.tools.generate import generate_agent
 from bdi.tools.space import PerceptSpace
 from conftest import PAPER
@@ -89,6 +91,45 @@ def test_multishot_never_grounds_again(tmp_path: Path) -> None:
     for _ in range(200):
         running = deliberator.cycle(space.sample() or [], running).running
     assert len(control.symbolic_atoms) <= atoms_before
+
+
+def _distinct_percepts(agent: CompiledAgent, seed: int, count: int) -> list[list[Symbol]]:
+    space = PerceptSpace(agent.program, seed)
+    found: dict[frozenset[Symbol], list[Symbol]] = {}
+    while len(found) < count:
+        percept = space.sample() or []
+        found.setdefault(frozenset(percept), percept)
+    return list(found.values())
+
+
+def test_a_cycle_solved_lately_is_reused_and_the_least_recently_used_dropped() -> None:
+    """A match's agent solves a percept and running plan once while they stay among its last
+    REUSED_MODELS solved cycles, and its deliberation is then that of a fresh grounding; a
+    round over more of them than it keeps solves every cycle (least recently used first)."""
+    agent = compile_agent([PAPER])
+    reusing = Deliberator(agent, reuse_models=True)
+    percepts = _distinct_percepts(agent, 11, 8)
+    plans = [None, *reusing.plans[:2]]
+    rng = random.Random(11)
+    pairs = set()
+    for _ in range(120):
+        percept, running = rng.choice(percepts), rng.choice(plans)
+        pairs.add((frozenset(percept), running))
+        cycle = reusing.cycle(percept, running)
+        assert cycle.deliberation == deliberate_fresh(agent, percept, running)
+    assert reusing.stats.solved == len(pairs) < 120
+    assert reusing.stats.reused == 120 - len(pairs)
+
+    kept = REUSED_MODELS
+    rounds = Deliberator(agent, reuse_models=True)
+    many = _distinct_percepts(agent, 12, kept + 1)
+    for percept in many * 2:
+        rounds.cycle(percept, None)
+    assert rounds.stats.solved == 2 * (kept + 1)  # each was dropped just before it came back
+    few = Deliberator(agent, reuse_models=True)
+    for percept in many[:kept] * 2:
+        few.cycle(percept, None)
+    assert few.stats.solved == kept  # the second round found every one
 
 
 def test_assumptions_through_the_public_api_give_the_same_models(

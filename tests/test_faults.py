@@ -84,7 +84,7 @@ def test_an_overrun_keeps_the_running_plan() -> None:
     """Every solve of blue/1 stalls past its budget: it never gets a new plan, and keeps
     stepping the one it had."""
     m = Match(MatchOptions(seed=4, halves=1, half_seconds=30.0, budget_ms=20.0,
-                           reuse_unchanged=False))
+                           reuse_models=False))
     agent = m.agent(BLUE, 1)
     index = m.agents.index(agent)
     while agent.planner.running is None:

@@ -272,7 +272,7 @@ def cmd_match(args: argparse.Namespace) -> int:
                            seed=args.seed,
                            halves=args.halves, half_seconds=args.half_seconds,
                            players=args.players, realtime=args.realtime,
-                           reuse_unchanged=not args.no_reuse,
+                           reuse_models=not args.no_reuse,
                            faults=Faults.parse(args.faults or "", args.players),
                            budget_ms=args.budget_ms, budget_conflicts=args.budget_conflicts,
                            ground_limit=_ground_limit(args))
@@ -437,7 +437,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="a run folder: the trace (trace.jsonl.gz), the recording (match.rrd) "
                         "and the summary go there")
     p.add_argument("--no-reuse", action="store_true",
-                   help="solve every cycle, even when percept and running plan are unchanged")
+                   help="solve every cycle, even when its percept and running plan are those "
+                        "of a cycle solved lately (whose stable model it would reuse)")
     p.add_argument("--faults", metavar="SPEC",
                    help="inject faults, comma-separated NAME=VALUE (default: none): "
                         + FAULTS_HELP.replace("%", "%%"))

@@ -126,7 +126,7 @@ def run_long_match(config: SoakConfig) -> dict[str, Any]:
     """One long match, memory and latency sampled per window of simulated time."""
     half = config.long_seconds / 2
     # every cycle solves (no reuse of unchanged percepts), so the latency is the engine's
-    match = Match(MatchOptions(seed=7, halves=2, half_seconds=half, reuse_unchanged=False))
+    match = Match(MatchOptions(seed=7, halves=2, half_seconds=half, reuse_models=False))
     windows: list[dict[str, Any]] = []
     next_mark = config.window_seconds
     start = time.perf_counter()

@@ -133,7 +133,7 @@ def league_cycles(seed: int, seconds: float, league: str = "paper", players: int
 
     recorded: dict[Path, tuple[CompiledAgent, Cycles]] = {}
     match = Match(MatchOptions(league=league, players=players, seed=seed, halves=1,
-                               half_seconds=seconds, reuse_unchanged=False))
+                               half_seconds=seconds, reuse_models=False))
     files = [p for team in match.roles.values() for p in team]
     while not match.sim.finished:
         report = match.step()
@@ -373,9 +373,9 @@ def bench_speed(config: BenchConfig) -> dict[str, Any]:
     speed: dict[str, Any] = {
         "world_standing": round(realtime_factor(config.world_seconds, driving=False), 1),
         "world_driving": round(realtime_factor(config.world_seconds, driving=True), 1)}
-    for label, reuse in (("match_every_frame", False), ("match_reuse_unchanged", True)):
+    for label, reuse in (("match_every_frame", False), ("match_reuse_models", True)):
         result = play(MatchOptions(seed=config.match_seed, halves=1,
-                                   half_seconds=config.match_seconds, reuse_unchanged=reuse))
+                                   half_seconds=config.match_seconds, reuse_models=reuse))
         speed[label] = round(result.speed, 2)
         if reuse:
             solved = sum(a.solved for a in result.agents)
@@ -534,7 +534,7 @@ def table(results: dict[str, Any]) -> str:
     add(f"Speed, simulated seconds per wall second: world alone {sp['world_standing']}x "
         f"(robots driving {sp['world_driving']}x); 4-against-4 match deliberating every frame "
         f"{sp['match_every_frame']}x; with the unchanged-percept shortcut "
-        f"{sp['match_reuse_unchanged']}x ({sp['reuse_share']:.0%} of cycles reused); "
+        f"{sp['match_reuse_models']}x ({sp['reuse_share']:.0%} of cycles reused); "
         f"6-against-6 ssl-b match at 60 fps {sp['ssl_b_match']}x")
     add(f"  as `bdi match --out` plays it: with its trace {sp['match_traced']}x "
         f"({sp['traced_to_world']}x the world alone), with its trace and recording "
@@ -639,7 +639,7 @@ def goals(results: dict[str, Any]) -> list[dict[str, Any]]:
     speed = results["speed"]["match_every_frame"]
     found.append({"goal": "a 4-against-4 match at least 20x faster than real time",
                   "value": f"{speed}x (every frame solved); "
-                           f"{results['speed']['match_reuse_unchanged']}x with the shortcut",
+                           f"{results['speed']['match_reuse_models']}x with the shortcut",
                   "met": speed >= 20})
     sp = results["speed"]
     for key, name, bound in (("traced_recorded", "with its trace and recording", 0.10),

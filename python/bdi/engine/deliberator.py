@@ -17,6 +17,7 @@ Every cycle (section 4.4 of the paper) only solves, under the percept's assumpti
 from __future__ import annotations
 
 import time
+from collections import OrderedDict
 from collections.abc import Iterable, Mapping, Sequence
 from types import MappingProxyType
 from typing import Any
@@ -35,6 +36,10 @@ from .solve import BeliefReader, ModelReader, ShownAtoms, read_model, solve
 
 Symbol = clingo.Symbol
 
+#: how many solved cycles' deliberations an agent keeps for reuse (a 30-s paper match: 16 find
+#: every repeat that 256 find)
+REUSED_MODELS = 64
+
 
 class Deliberator:
     """The deliberative layer of one agent: ground once, then solve every cycle.
@@ -45,20 +50,22 @@ class Deliberator:
 
     Configuration (keyword-only): ``budget``, what one cycle may cost (budget.py; None:
     unbounded; past it, Overrun), with the ``watchdog`` that interrupts a solve past a
-    wall-clock deadline; ``reuse_unchanged``, skip the solve when the percept and the running
-    plan are those of the last cycle (the stable model is then the same); ``beliefs``, read the
+    wall-clock deadline; ``reuse_models``, skip the solve when the percept and the running
+    plan are those of one of the last REUSED_MODELS solved cycles, and take that cycle's
+    deliberation (the stable model is unique and depends on them alone; a robot's percept
+    often flickers between a few, a zone's edge under the camera's noise); ``beliefs``, read the
     actual beliefs of every cycle's model into its Deliberation (without the strict facts,
     which never change: a recording shows them). Grounding is bounded by the agent's
     ``ground_limit``.
     """
 
     def __init__(self, agent: CompiledAgent, *, budget: Budget | None = None,
-                 watchdog: SolveWatchdog | None = None, reuse_unchanged: bool = False,
+                 watchdog: SolveWatchdog | None = None, reuse_models: bool = False,
                  beliefs: bool = False) -> None:
         self._agent = agent
         self._budget = budget
         self._watchdog = watchdog
-        self._reuse_unchanged = reuse_unchanged
+        self._reuse_models = reuse_models
         self._control, warnings = ground(agent)
         self._optimizing = agent.selection == Selection.OPTIMIZE
         if isinstance(budget, ConflictBudget):
@@ -86,9 +93,10 @@ class Deliberator:
         #: the last percept whose literals were looked up, and those literals
         self._last_percept: list[Symbol] = []
         self._last_true: frozenset[int] = frozenset()
-        #: the literals of the last cycle that solved, and its deliberation (the stable model
-        #: depends on the literals alone, so it stays right whatever was assumed since)
-        self._last: tuple[Literals, Deliberation] | None = None
+        #: the deliberations of the last solved cycles, by their literals, the least recently
+        #: used first (the stable model depends on the literals alone, so it stays right
+        #: whatever was assumed since)
+        self._models: OrderedDict[Literals, Deliberation] = OrderedDict()
         self._cycles = self._solved = self._reused = 0
 
     # -- what it is
@@ -227,15 +235,20 @@ class Deliberator:
         began = self._began()
         try:
             literals = self._literals(list(percept), running)
-            last = self._last
-            if self._reuse_unchanged and last is not None and last[0] == literals:
-                deliberation, solved = last[1], False
+            models = self._models
+            known = models.get(literals) if self._reuse_models else None
+            if known is not None:
+                models.move_to_end(literals)
+                deliberation, solved = known, False
                 self._reused += 1
             else:
                 self._assume(literals)
                 reader = self._belief_reader(False) if self._beliefs else None
                 deliberation, solved = self._solve(reader, began), True
-                self._last = (literals, deliberation)
+                if self._reuse_models:
+                    models[literals] = deliberation
+                    if len(models) > REUSED_MODELS:
+                        models.popitem(last=False)
                 self._solved += 1
         finally:
             self._extra_cost = 0  # what was added for this cycle is spent, solved or not

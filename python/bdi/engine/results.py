@@ -74,6 +74,16 @@ class Deliberation:
             return None
         return Reaction(self.selected.plan, self.selected.rule)
 
+    def same_steps(self, other: Deliberation) -> bool:
+        """Whether ``other`` holds the very objects of this one's steps 2 to 5 (its beliefs
+        aside): what a memo of their printing may be keyed on. An engine's models that differ
+        only in their beliefs share them (the ModelReader reads each model's shown atoms
+        once)."""
+        return self is other or (
+            self.selected is other.selected and self.justified is other.justified
+            and self.applicable is other.applicable and self.reactions is other.reactions
+            and self.violations is other.violations)
+
 
 @dataclass(frozen=True)
 class Cycle:
@@ -83,12 +93,12 @@ class Cycle:
     deliberation: Deliberation
     running: Symbol | None  # the running plan after the cycle
     sent: bool  # the selected plan goes to the executive layer (it is not the running one)
-    solved: bool = True  # False when the stable model of the last cycle was reused
+    solved: bool = True  # False when the stable model of a cycle solved lately was reused
 
 
 @dataclass(frozen=True)
 class EngineStats:
-    """How many cycles a Deliberator ran, solved and answered from its last model."""
+    """How many cycles a Deliberator ran, solved, and answered from a model solved lately."""
 
     cycles: int
     solved: int

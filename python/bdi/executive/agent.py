@@ -82,7 +82,7 @@ class RobotAgent:
     """One robot's mind and executive layer."""
 
     def __init__(self, team: str, number: int, agent: CompiledAgent, view: TeamView, *,
-                 pacer: CommandPacer, reuse_unchanged: bool = True,
+                 pacer: CommandPacer, reuse_models: bool = True,
                  budget: Budget | None = None, watchdog: SolveWatchdog | None = None,
                  hooks: Sequence[CycleHook] = (), beliefs: bool = False,
                  plans: Mapping[tuple[str, int], PlanFactory] | None = None) -> None:
@@ -92,7 +92,7 @@ class RobotAgent:
         self.team, self.number = team, number
         self.agent = agent
         self.deliberator = Deliberator(agent, budget=budget, watchdog=watchdog,
-                                       reuse_unchanged=reuse_unchanged, beliefs=beliefs)
+                                       reuse_models=reuse_models, beliefs=beliefs)
         self.view = view
         self.planner = PlannerManager(Context(view, number, plans))
         self.pacer = pacer

@@ -57,7 +57,7 @@ class MatchOptions:
     half_seconds: float = 300.0
     players: int = 4
     realtime: bool = False
-    reuse_unchanged: bool = True  # skip the solve when percept and running plan are unchanged
+    reuse_models: bool = True  # skip the solve for a percept and running plan solved lately
     world: WorldConfig | None = None
     sensorial: SensorialConfig | None = None
     faults: Faults = field(default_factory=Faults)
@@ -173,7 +173,7 @@ class Match:
         self.agents = [
             RobotAgent(team, n, compiled[path], self.views[team],
                        pacer=CommandPacer(link.max_rate, keepalive=link.watchdog / 2),
-                       reuse_unchanged=options.reuse_unchanged, budget=budget,
+                       reuse_models=options.reuse_models, budget=budget,
                        watchdog=self.watchdog, beliefs=beliefs,
                        plans=OMNI_PLAN_TYPES if ssl else None)
             for team in (BLUE, YELLOW) for n, path in enumerate(self.roles[team])]
@@ -264,7 +264,7 @@ class Match:
             return
         d = step.cycle.deliberation
         last = self._counted.get(agent.name)
-        if last is None or last[0] is not d:  # a cycle that reused its model counts the same
+        if last is None or not last[0].same_steps(d):  # a reused model counts the same
             desires = tuple(j.desire.name for j in d.justified)
             chosen = None
             if d.selected is not None:

@@ -9,6 +9,7 @@ from dataclasses import dataclass, field
 from soccersim import BLUE, YELLOW
 from soccersim.referee import Event
 
+from ..engine.deliberator import REUSED_MODELS
 from .statistics import SoccerStatistics
 
 
@@ -93,7 +94,8 @@ def summary_text(result: MatchResult) -> str:
                      f"{a.solve_median_ms:>10.3f} {a.solve_p99_ms:>8.3f}")
     if result.agents:
         lines.append("(deliberation latency per cycle; a cycle whose percept and running plan "
-                     "are the last one's reuses its stable model instead of solving)")
+                     f"are those of one of the agent's last {REUSED_MODELS} solved cycles "
+                     "reuses that stable model instead of solving)")
     lines.append("")
     for team in (BLUE, YELLOW):
         agents = [a for a in result.agents if a.name.startswith(team)]

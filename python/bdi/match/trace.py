@@ -75,7 +75,7 @@ class StepRecords:
     """The trace's lines of a match's steps (``record(frame, time, agent, program, step)``),
     each agent's percept and deliberation printed again only when they changed: most frames a
     robot perceives what it perceived (the same interned atoms) and its model is the last
-    one's (the same Deliberation)."""
+    one's (the same Deliberation, or one that shares its steps: Deliberation.same_steps)."""
 
     def __init__(self, text: Text = str) -> None:
         self.text = text
@@ -93,7 +93,7 @@ class StepRecords:
     def _deliberation(self, agent: str, program: AgentProgram, d: Deliberation,
                       ) -> dict[str, Any]:
         last = self._deliberations.get(agent)
-        if last is not None and last[0] is d:
+        if last is not None and last[0].same_steps(d):
             return last[1]
         printed = deliberation_json(program, d, self.text)
         self._deliberations[agent] = (d, printed)
