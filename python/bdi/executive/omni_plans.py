@@ -22,7 +22,7 @@ from soccersim.config import FieldConfig
 from soccersim.frame import wrap_angle
 
 from .geometry import LANES, ZONES, unit
-from .plans import Context, Plan, PlanFactory, Status, _name
+from .plans import Context, Plan, PlanFactory, Status
 from .sensorial import Seen
 
 FRONT = 0.0965  # m from a robot's centre to the centre of a ball touching its front
@@ -363,7 +363,7 @@ class GotoObject(OmniPlan):
     """goto(ball) or goto(Robot): go to an object; succeeded next to it."""
 
     def act(self, me: Seen) -> tuple[OmniCommand, Status]:
-        target = _name(self.term, 0)
+        target = self.arguments[0]
         seen = self.context.seen_object(target)
         reach = FRONT + 0.05 if target == "ball" else 0.35
         if seen is None:
@@ -378,7 +378,7 @@ class GotoZone(OmniPlan):
     """goto(Zone, Lane): go to a zone band and lane; succeeded at its centre."""
 
     def act(self, me: Seen) -> tuple[OmniCommand, Status]:
-        zone, lane = _name(self.term, 0), _name(self.term, 1)
+        zone, lane = self.arguments[0], self.arguments[1]
         if zone not in ZONES or lane not in LANES:
             return OMNI_STOP, Status.FAILED
         target = self.context.view.geometry.cell_centre(zone, lane)
@@ -462,7 +462,7 @@ class Pass(KickPlan):
     ARRIVE, SLIDING = 1.5, 3.0
 
     def aim(self, me: Seen, ball: Seen) -> Vec2d | None:
-        mate = self.context.seen_robot_named(_name(self.term, 0), ours=True)
+        mate = self.context.seen_robot_named(self.arguments[0], ours=True)
         return None if mate is None else mate.point
 
     def speed(self, ball: Seen, aim: Vec2d) -> float:
@@ -495,7 +495,7 @@ class DribbleTo(OmniPlan):
     CARRY = 0.8  # m/s with the ball on the dribbler
 
     def act(self, me: Seen) -> tuple[OmniCommand, Status]:
-        zone, lane = _name(self.term, 0), _name(self.term, 1)
+        zone, lane = self.arguments[0], self.arguments[1]
         ball = self.context.ball()
         if ball is None or zone not in ZONES or lane not in LANES:
             return OMNI_STOP, Status.FAILED
@@ -574,7 +574,7 @@ class Mark(OmniPlan):
     timeout = float("inf")
 
     def act(self, me: Seen) -> tuple[OmniCommand, Status]:
-        name = _name(self.term, 0)
+        name = self.arguments[0]
         seen = self.context.ball() if name == "ball" else \
             self.context.seen_robot_named(name, ours=False)
         if seen is None:

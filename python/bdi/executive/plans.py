@@ -93,9 +93,16 @@ class Context:
     def nearest_opponent(self, point: Vec2d, within: float) -> Vec2d | None:
         """Where the opponent nearest ``point`` stands, if one is within ``within`` of it."""
         team, robots = self.view.team, self.view.seen_all()[1]
-        near = [r.point for key, r in robots.items()
-                if key[0] != team and r is not None and (r.point - point).length < within]
-        return min(near, key=lambda p: (p - point).length, default=None)
+        px, py = point
+        nearest: tuple[float, Vec2d] | None = None
+        for key, r in robots.items():
+            if key[0] == team or r is None:
+                continue
+            dx, dy = r.point.x - px, r.point.y - py
+            distance = math.sqrt(dx**2 + dy**2)  # Vec2d.length's own arithmetic
+            if distance < within and (nearest is None or distance < nearest[0]):
+                nearest = (distance, r.point)  # the first of equals, as min() gave
+        return None if nearest is None else nearest[1]
 
 
 class Plan(ABC):
@@ -107,6 +114,9 @@ class Plan(ABC):
 
     def __init__(self, term: clingo.Symbol, context: Context) -> None:
         self.term = term
+        #: the term's arguments as names (``goto(ball)``: "ball"), read once: a plan steps
+        #: every frame, and each look into a clingo symbol is a call into clingo
+        self.arguments = tuple(map(_argument_name, term.arguments))
         self.context = context
         self.started = context.now
         self._anchor: tuple[float, Vec2d, float] | None = None
@@ -147,8 +157,7 @@ class Plan(ABC):
     def act(self, me: Seen) -> tuple[Command, Status]: ...
 
 
-def _name(term: clingo.Symbol, i: int) -> str:
-    arg = term.arguments[i]
+def _argument_name(arg: clingo.Symbol) -> str:
     return arg.name if arg.type == clingo.SymbolType.Function else str(arg)
 
 
@@ -156,7 +165,7 @@ class GotoObject(Plan):
     """goto(ball) or goto(Robot): go to an object; succeeded next to it."""
 
     def act(self, me: Seen) -> tuple[BasicAction, Status]:
-        target = _name(self.term, 0)
+        target = self.arguments[0]
         seen = self.context.seen_object(target)
         reach = BALL_OFFSET + 0.05 if target == "ball" else 0.25
         if seen is None:
@@ -169,7 +178,7 @@ class GotoZone(Plan):
     """goto(Zone, Lane): go to a zone band and lane; succeeded at its centre."""
 
     def act(self, me: Seen) -> tuple[BasicAction, Status]:
-        zone, lane = _name(self.term, 0), _name(self.term, 1)
+        zone, lane = self.arguments[0], self.arguments[1]
         if zone not in ZONES or lane not in LANES:
             return STOP, Status.FAILED
         target = self.context.view.geometry.cell_centre(zone, lane)
@@ -264,7 +273,7 @@ class Pass(BallPlan):
     timeout = 6.0
 
     def aim(self, me: Seen, ball: Seen) -> Vec2d | None:
-        mate = self.context.seen_robot_named(_name(self.term, 0), ours=True)
+        mate = self.context.seen_robot_named(self.arguments[0], ours=True)
         return None if mate is None else mate.point
 
 
@@ -293,13 +302,13 @@ class DribbleTo(BallPlan):
     timeout = 12.0
 
     def aim(self, me: Seen, ball: Seen) -> Vec2d | None:
-        zone, lane = _name(self.term, 0), _name(self.term, 1)
+        zone, lane = self.arguments[0], self.arguments[1]
         if zone not in ZONES or lane not in LANES:
             return None
         return self.context.view.geometry.cell_centre(zone, lane)
 
     def done(self, me: Seen, ball: Seen, aim: Vec2d) -> Status | None:
-        zone, lane = _name(self.term, 0), _name(self.term, 1)
+        zone, lane = self.arguments[0], self.arguments[1]
         if self.context.view.geometry.in_cell(ball.point, zone, lane):
             return Status.SUCCEEDED
         if (ball.point - me.point).length > 0.5:
@@ -397,7 +406,7 @@ class Mark(Plan):
     timeout = float("inf")
 
     def act(self, me: Seen) -> tuple[BasicAction, Status]:
-        name = _name(self.term, 0)
+        name = self.arguments[0]
         seen = self.context.ball() if name == "ball" else \
             self.context.seen_robot_named(name, ours=False)
         if seen is None:
