@@ -22,7 +22,7 @@ seeded sequence of (percept, running plan) cycles:
   sampled percepts that vary at every size (the number of distinct ones replayed is reported);
 * **stability**: one agent for 100,000 cycles, latency and memory early and late;
 * **speed**: the world alone and a whole 4-against-4 match, in simulated seconds per wall second
-  (deliberating every frame, with the unchanged-percept shortcut, with the trace, with the
+  (deliberating every frame, reusing the models of recent cycles, with the trace, with the
   trace and the recording, the last two also as ratios to the world alone), a 6-against-6
   ssl-b match, and the time `bdi match --out` takes to the end of a six-frame match;
 * **tournament**: matches a minute on Ray with 1 and 2 workers (the Ray instance's start timed
@@ -533,7 +533,7 @@ def table(results: dict[str, Any]) -> str:
     add("")
     add(f"Speed, simulated seconds per wall second: world alone {sp['world_standing']}x "
         f"(robots driving {sp['world_driving']}x); 4-against-4 match deliberating every frame "
-        f"{sp['match_every_frame']}x; with the unchanged-percept shortcut "
+        f"{sp['match_every_frame']}x; reusing the models of recent cycles "
         f"{sp['match_reuse_models']}x ({sp['reuse_share']:.0%} of cycles reused); "
         f"6-against-6 ssl-b match at 60 fps {sp['ssl_b_match']}x")
     add(f"  as `bdi match --out` plays it: with its trace {sp['match_traced']}x "
@@ -639,7 +639,7 @@ def goals(results: dict[str, Any]) -> list[dict[str, Any]]:
     speed = results["speed"]["match_every_frame"]
     found.append({"goal": "a 4-against-4 match at least 20x faster than real time",
                   "value": f"{speed}x (every frame solved); "
-                           f"{results['speed']['match_reuse_models']}x with the shortcut",
+                           f"{results['speed']['match_reuse_models']}x reusing recent models",
                   "met": speed >= 20})
     sp = results["speed"]
     for key, name, bound in (("traced_recorded", "with its trace and recording", 0.10),
