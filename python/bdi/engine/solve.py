@@ -146,7 +146,7 @@ class ModelReader:
              ) -> Deliberation:
         """The Deliberation of a model's shown atoms: clingo's sequence of them (keyed by
         its 64-bit symbol values, no Python symbol made when the memo has it) or any
-        iterable of symbols."""
+        iterable of symbols; with ``beliefs``, that Deliberation holding them."""
         values = getattr(symbols, "_p_symbols", None)
         if values is None:  # symbols of any kind, read once (an iterator reads only once)
             symbols = list(symbols)
@@ -156,12 +156,11 @@ class ModelReader:
         if deliberation is None:
             if len(self._memo) >= self.MEMO:
                 self._memo.clear()
-            deliberation = self._memo[key] = self._read(list(symbols), None)
+            deliberation = self._memo[key] = self._read(list(symbols))
         # models that differ only in their beliefs share their steps' objects (same_steps)
         return deliberation if beliefs is None else replace(deliberation, beliefs=beliefs)
 
-    def _read(self, symbols: list[Symbol], beliefs: tuple[Symbol, ...] | None,
-              ) -> Deliberation:
+    def _read(self, symbols: list[Symbol]) -> Deliberation:
         found: dict[str, list[tuple[tuple[object, ...], object]]] = {
             "justified": [], "applicable": [], "reaction": [], "inadmissible": []}
         selected = None
@@ -182,7 +181,7 @@ class ModelReader:
             return tuple(item for _, item in items)
 
         return Deliberation(ordered("justified"), ordered("applicable"), ordered("reaction"),
-                            selected, ordered("inadmissible"), beliefs)  # type: ignore[arg-type]
+                            selected, ordered("inadmissible"))  # type: ignore[arg-type]
 
 
 def read_model(symbols: Iterable[Symbol], beliefs: tuple[Symbol, ...] | None = None,
