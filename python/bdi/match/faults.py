@@ -12,8 +12,10 @@ loss=P         a transmitted command is lost with probability P (0 to 0.2)
 unresponsive=  ``TEAM/NUMBER@SECONDS``: that robot stops responding to commands from that
                simulated second of the match on (its watchdog stops it; ``+`` joins several)
 stall=         ``TEAM/NUMBER:P``: that agent's solve stalls past its budget on a share P of
-               its cycles (under a wall-clock budget a clingo propagator sleeps inside the
-               solve; under a conflict budget the solve is charged 1.5 budgets)
+               its cycles, drawn every cycle; a cycle that reuses a recent model does not
+               solve, so it does not stall (under a wall-clock budget a clingo propagator
+               sleeps inside the solve; under a conflict budget the solve is charged 1.5
+               budgets)
 =============  ==========================================================================
 
 Every random choice comes from the match seed, so a seed gives the same match, faults included.
@@ -56,7 +58,7 @@ HELP = (
     "unresponsive=TEAM/N@S robot TEAM/N stops responding from simulated second S on "
     "('+' joins several); "
     "stall=TEAM/N:P that agent's solve stalls past its budget on a share P of its cycles "
-    "(0 to 1)"
+    "(0 to 1; a cycle that reuses a recent model does not solve and does not stall)"
 )
 
 
