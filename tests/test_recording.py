@@ -118,6 +118,23 @@ def test_a_writer_process_that_stops_is_an_error_of_the_match(tmp_path: Path) ->
         outputs.close()
 
 
+@pytest.mark.skipif(sys.platform != "linux", reason="pipe sizes are Linux's")
+def test_the_pipe_to_the_writer_holds_batches_while_it_sends_columns() -> None:
+    """The match's pipe to its writer is widened (to Linux's cap for a user, if lower), so that
+    a few batches wait in it while the writer is busy instead of holding up the match."""
+    import fcntl
+
+    from bdi.match.outputs import PIPE_BYTES
+
+    cap = int(Path("/proc/sys/fs/pipe-max-size").read_text())
+    outputs = MatchOutputs()
+    try:
+        size = fcntl.fcntl(outputs._pipe.fileno(), fcntl.F_GETPIPE_SZ)
+        assert size >= min(PIPE_BYTES, cap) and size > 1 << 16  # the default is 64 KiB
+    finally:
+        outputs.abandon()
+
+
 def test_an_output_that_cannot_be_created_stops_its_writer_process(tmp_path: Path) -> None:
     outputs = MatchOutputs()
     with pytest.raises(BdiError, match="cannot be written"):

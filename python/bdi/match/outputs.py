@@ -167,6 +167,22 @@ def _creatable(path: Path, option: str) -> None:
                                         f"({exc.strerror or exc})") from None
 
 
+#: the pipe's capacity asked for (Linux's default cap for a user): a few batches wait in it
+#: while the writer sends the recording's columns, instead of holding up the match
+PIPE_BYTES = 1 << 20
+
+
+def _widen(pipe: BinaryIO) -> None:
+    """Ask for a pipe of PIPE_BYTES where the system allows it (Linux; elsewhere, or past the
+    system's cap, the pipe keeps its size: only the writer's lag is absorbed less)."""
+    if sys.platform != "linux":
+        return
+    import fcntl
+
+    with contextlib.suppress(OSError):
+        fcntl.fcntl(pipe.fileno(), fcntl.F_SETPIPE_SZ, PIPE_BYTES)
+
+
 class MatchOutputs:
     """The match loop's side of the writer process: start it, tell it what to write, hand it
     the frames, and wait for it at the end (its error, if it failed, is raised here)."""
@@ -179,6 +195,7 @@ class MatchOutputs:
             [sys.executable, "-m", "bdi.match.outputs"], stdin=subprocess.PIPE,
             stdout=subprocess.DEVNULL, stderr=self._errors, env=env)
         self._pipe: BinaryIO = self._process.stdin  # type: ignore[assignment]
+        _widen(self._pipe)
         self._frames: list[RecordedFrame] = []
         self._batch = BATCH_FRAMES
         self._text: FrameText | None = None
