@@ -27,15 +27,7 @@ class BeliefReader:
     making a Python symbol for each of its true atoms (most are strict facts) or comparing
     symbols from Python, which cost more than the solve. Where the clingo package does not
     expose that array (``_p_symbols``, a version other than the pinned one), it reads the
-    symbols.
-
-    The beliefs are interned: a model whose true atoms are those of a model read before gives
-    the very same tuple (most solves of a match find a model found before), so that what is
-    keyed on a model's beliefs (the ModelReader's memo, the trace's and recording's printing)
-    is hit by identity."""
-
-    #: how many distinct models' beliefs are kept; past it the memo starts again
-    MEMO = 512
+    symbols."""
 
     def __init__(self, control: clingo.Control, facts: bool = True) -> None:
         kept = sorted(atom.symbol for atom in control.symbolic_atoms
@@ -45,23 +37,15 @@ class BeliefReader:
         self._by_value: dict[int, tuple[int, Symbol]] | None = None
         if all(hasattr(sym, "_rep") for sym in kept):
             self._by_value = {sym._rep: (i, sym) for i, sym in enumerate(kept)}
-        self._interned: dict[tuple[int, ...], tuple[Symbol, ...]] = {}
 
     def read(self, model: clingo.Model) -> tuple[Symbol, ...]:
         atoms = model.symbols(atoms=True)
         values = getattr(atoms, "_p_symbols", None)
-        if values is None or self._by_value is None:
-            return self.read_symbols(atoms)
-        # one model's true atoms come in one order (another order is only a miss)
-        key = tuple(values)
-        beliefs = self._interned.get(key)
-        if beliefs is None:
-            if len(self._interned) >= self.MEMO:
-                self._interned.clear()
+        if values is not None and self._by_value is not None:
             get = self._by_value.get
-            beliefs = self._interned[key] = _in_rank_order(
-                [entry for value in key if (entry := get(value)) is not None])
-        return beliefs
+            return _in_rank_order([entry for value in values
+                                   if (entry := get(value)) is not None])
+        return self.read_symbols(atoms)
 
     def read_symbols(self, atoms: Iterable[Symbol]) -> tuple[Symbol, ...]:
         """The same beliefs from a model's true atoms as clingo's public symbols."""
