@@ -19,7 +19,7 @@ from bdi.engine.solve import read_model
 def test_a_tiny_benchmark_run(tmp_path: Path) -> None:
     config = BenchConfig(cycles=20, warmup=5, fresh_cycles=5, sizes=(10,), scaling_cycles=10,
                          stability_cycles=2000, world_seconds=1.0, match_seconds=1.0,
-                         tournament_pairs=1, tournament_half_seconds=1.0)
+                         speed_rounds=2, tournament_pairs=1, tournament_half_seconds=1.0)
     results = run(config, say=lambda _: None)
     agents = results["agents"]
     assert "examples/paper" in agents and "paper/1-striker" in agents
@@ -46,6 +46,12 @@ def test_a_tiny_benchmark_run(tmp_path: Path) -> None:
     speed = results["speed"]
     assert speed["match_every_frame"] > 0 and speed["ssl_b_match"] > 0
     assert speed["traced_recorded_to_world"] > 0 and speed["traced_to_world"] > 0
+    # every speed is the fastest of its runs, one run a round; the ratios are the fastest's
+    assert speed["rounds"] == 2
+    for key, runs in speed["runs"].items():
+        assert len(runs) == 2 and speed[key] == pytest.approx(max(runs), abs=0.051), key
+    assert speed["traced_to_world"] == pytest.approx(
+        speed["match_traced"] / speed["world_standing"], abs=0.001)
     assert 0 < speed["kickoff_s"] < 60
     tournament = results["tournament"]
     assert tournament["matches"] == 2 and tournament["same_scores"]

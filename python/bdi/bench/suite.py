@@ -24,7 +24,8 @@ seeded sequence of (percept, running plan) cycles:
 * **speed**: the world alone and a whole 4-against-4 match, in simulated seconds per wall second
   (deliberating every frame, reusing the models of recent cycles, with the trace, with the
   trace and the recording, the last two also as ratios to the world alone), a 6-against-6
-  ssl-b match, and the time `bdi match --out` takes to the end of a six-frame match;
+  ssl-b match (each the fastest of three runs, the runs in rounds), and the time
+  `bdi match --out` takes to the end of a six-frame match;
 * **tournament**: matches a minute on Ray with 1 and 2 workers (the Ray instance's start timed
   apart), and with 0 (one after the other in this process).
 
@@ -81,6 +82,7 @@ class BenchConfig:
     stability_cycles: int = 100_000
     world_seconds: float = 120.0
     match_seconds: float = 60.0
+    speed_rounds: int = 3  # runs of each speed, in rounds; the fastest is reported
     match_seed: int = 0
     tournament_pairs: int = 2  # pairs of paper v baseline, each match two halves of:
     tournament_half_seconds: float = 30.0
@@ -89,7 +91,8 @@ class BenchConfig:
     def quick() -> BenchConfig:
         return BenchConfig(cycles=40, warmup=10, fresh_cycles=10, sizes=(10, 100),
                            scaling_cycles=20, prolog_budget_s=20.0, stability_cycles=3000,
-                           world_seconds=2.0, match_seconds=2.0, tournament_pairs=1,
+                           world_seconds=2.0, match_seconds=2.0, speed_rounds=2,
+                           tournament_pairs=1,
                            tournament_half_seconds=2.0)
 
 
@@ -365,37 +368,57 @@ def stability_run(cycles: int) -> dict[str, Any]:
 # --------------------------------------------------------------------------- speed
 
 
-def bench_speed(config: BenchConfig) -> dict[str, Any]:
+#: the speeds a round of bench_speed measures (simulated seconds per wall second)
+SPEEDS = ("world_standing", "world_driving", "match_every_frame", "match_reuse_models",
+          "match_traced", "match_traced_recorded", "ssl_b_match")
+
+
+def speed_round(config: BenchConfig) -> dict[str, float]:
+    """One run of each speed, one after the other: the world alone (robots standing, and
+    driving), the 4-against-4 match (every frame solved; reusing recent models; as `bdi match
+    --out` plays it, with its trace, and with its trace and rerun recording) and the ssl-b
+    match, six a side, every agent deliberating on every frame at 60 fps."""
     from soccersim.bench import realtime_factor
 
     from ..match import MatchOptions, play
 
-    speed: dict[str, Any] = {
-        "world_standing": round(realtime_factor(config.world_seconds, driving=False), 1),
-        "world_driving": round(realtime_factor(config.world_seconds, driving=True), 1)}
+    speed: dict[str, float] = {
+        "world_standing": realtime_factor(config.world_seconds, driving=False),
+        "world_driving": realtime_factor(config.world_seconds, driving=True)}
     for label, reuse in (("match_every_frame", False), ("match_reuse_models", True)):
         result = play(MatchOptions(seed=config.match_seed, halves=1,
                                    half_seconds=config.match_seconds, reuse_models=reuse))
-        speed[label] = round(result.speed, 2)
+        speed[label] = result.speed
         if reuse:
             solved = sum(a.solved for a in result.agents)
-            speed["reuse_share"] = round(1 - solved / sum(a.cycles for a in result.agents), 3)
-    # as `bdi match --out` plays it: with its trace, and with its trace and rerun recording
+            speed["reuse_share"] = 1 - solved / sum(a.cycles for a in result.agents)
     with tempfile.TemporaryDirectory() as folder:
         options = MatchOptions(seed=config.match_seed, halves=1,
                                half_seconds=config.match_seconds)
-        traced = play(options, trace=Path(folder) / "trace.jsonl.gz")
-        recorded = play(options, trace=Path(folder) / "trace2.jsonl.gz",
-                        record=Path(folder) / "match.rrd")
-    speed["match_traced"] = round(traced.speed, 2)
-    speed["match_traced_recorded"] = round(recorded.speed, 2)
+        speed["match_traced"] = play(options, trace=Path(folder) / "trace.jsonl.gz").speed
+        speed["match_traced_recorded"] = play(options, trace=Path(folder) / "trace2.jsonl.gz",
+                                              record=Path(folder) / "match.rrd").speed
+    speed["ssl_b_match"] = play(MatchOptions(league="ssl-b", players=6, seed=config.match_seed,
+                                             halves=1, half_seconds=config.match_seconds)).speed
+    return speed
+
+
+def bench_speed(config: BenchConfig) -> dict[str, Any]:
+    """The speeds, each the fastest of ``config.speed_rounds`` runs, the rounds one after the
+    other (so that every speed is measured in every mood of the machine during the bench, and
+    a run slowed by the machine does not decide a goal; noise only ever slows a run), with
+    every run kept; the match's ratios to the world alone are those of the fastest runs; and
+    the time to the kick-off."""
+    rounds = [speed_round(config) for _ in range(max(1, config.speed_rounds))]
+    speed: dict[str, Any] = {key: round(max(r[key] for r in rounds), 2) for key in SPEEDS}
+    speed["world_standing"] = round(speed["world_standing"], 1)
+    speed["world_driving"] = round(speed["world_driving"], 1)
+    speed["reuse_share"] = round(rounds[0]["reuse_share"], 3)  # the same in every round
+    speed["rounds"] = len(rounds)
+    speed["runs"] = {key: [round(r[key], 2) for r in rounds] for key in SPEEDS}
     world = speed["world_standing"]
-    speed["traced_to_world"] = round(traced.speed / world, 3)
-    speed["traced_recorded_to_world"] = round(recorded.speed / world, 3)
-    # the second league: six a side, every agent deliberating on every frame at 60 fps
-    ssl = play(MatchOptions(league="ssl-b", players=6, seed=config.match_seed, halves=1,
-                            half_seconds=config.match_seconds))
-    speed["ssl_b_match"] = round(ssl.speed, 2)
+    speed["traced_to_world"] = round(speed["match_traced"] / world, 3)
+    speed["traced_recorded_to_world"] = round(speed["match_traced_recorded"] / world, 3)
     speed["kickoff_s"] = kickoff_seconds()
     return speed
 
@@ -531,7 +554,8 @@ def table(results: dict[str, Any]) -> str:
         f"{s['late']['rss_mib']:.1f} MiB (memory {s['memory_growth']:+.2%})")
     sp = results["speed"]
     add("")
-    add(f"Speed, simulated seconds per wall second: world alone {sp['world_standing']}x "
+    add(f"Speed, simulated seconds per wall second, the fastest of {sp['rounds']} runs each "
+        f"(the runs in rounds, one speed after the other): world alone {sp['world_standing']}x "
         f"(robots driving {sp['world_driving']}x); 4-against-4 match deliberating every frame "
         f"{sp['match_every_frame']}x; reusing the models of recent cycles "
         f"{sp['match_reuse_models']}x ({sp['reuse_share']:.0%} of cycles reused); "
