@@ -9,6 +9,7 @@ from pathlib import Path
 import pytest
 from clingo import Function, Symbol
 
+from bdi.bench.common import interleaved_times
 from bdi.bench.floor import BareClingo, SparseAssumptions
 from bdi.bench.suite import VARIANTS, BenchConfig, anchor_goals, run, table
 from bdi.compiler import compile_agent
@@ -119,3 +120,13 @@ def test_the_floor_and_the_sparse_lever_solve_what_the_engine_does(
         assert read_model(shown) == engine
     else:
         assert shown == []  # no model where the engine finds none
+
+
+def test_interleaved_steps_take_turns_on_each_cycle() -> None:
+    calls: list[tuple[str, int]] = []
+    steps = {name: (lambda i, n=name: calls.append((n, i))) for name in ("engine", "floor")}
+    times = interleaved_times(steps, range(3, 6))
+    assert calls == [("engine", 3), ("floor", 3), ("engine", 4), ("floor", 4),
+                     ("engine", 5), ("floor", 5)]
+    assert {name: len(t) for name, t in times.items()} == {"engine": 3, "floor": 3}
+    assert all(t >= 0 for spent in times.values() for t in spent)

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from pathlib import Path
 
 from ..latency import Latency, summarize
@@ -42,14 +42,21 @@ def interleaved(steps: dict[str, Callable[[int], object]], count: int, warmup: i
     for i in range(warmup):
         for step in steps.values():
             step(i)
+    times = interleaved_times(steps, range(warmup, warmup + count))
+    return {name: summarize(t) for name, t in times.items()}
+
+
+def interleaved_times(steps: dict[str, Callable[[int], object]], indexes: Iterable[int],
+                      ) -> dict[str, list[float]]:
+    """Every step(i) in turn for each i of ``indexes``, and the milliseconds each took."""
     times: dict[str, list[float]] = {name: [] for name in steps}
     clock = time.perf_counter
-    for i in range(count):
+    for i in indexes:
         for name, step in steps.items():
             start = clock()
-            step(warmup + i)
+            step(i)
             times[name].append((clock() - start) * 1000.0)
-    return {name: summarize(t) for name, t in times.items()}
+    return times
 
 
 def latency(step: Callable[[int], object], count: int, warmup: int) -> Latency:

@@ -8,13 +8,15 @@ seeded sequence of (percept, running plan) cycles:
 
 * **agents**: the paper's agent (sampled admissible percepts) and every shipped team agent
   (the percepts it had in a seeded match), through the multi-shot engine with the default
-  selection encoding, clingo's bare cycle on the same program (the engine's floor), the
-  sparse-assumption lever (bench/floor.py), the other encoding (these four run in turn, cycle
-  by cycle), a fresh Control grounded every cycle, and the Prolog
-  reference in one persistent ``swipl`` (timed inside Prolog, and round trip from Python),
-  beside its two fair anchors from the same translation, timed inside Prolog: every derived
-  belief tabled (``prolog-tabled``), and tabled incrementally with the percept applied as a
-  delta (``prolog-incremental``);
+  selection encoding, clingo's bare cycle on the same program (the engine's floor), clingo's
+  bare cycle under the engine's assumptions, the sparse-assumption lever (bench/floor.py), the
+  other encoding (these run in turn, cycle by cycle), a fresh Control grounded every cycle,
+  and the Prolog reference in one persistent ``swipl`` (timed inside Prolog, and round trip
+  from Python), beside its two fair anchors from the same translation, timed inside Prolog:
+  every derived belief tabled (``prolog-tabled``), and tabled incrementally with the percept
+  applied as a delta (``prolog-incremental``); the clingo variants and the programs timed
+  inside Prolog take turns in four blocks of the cycles, so that both see the same minutes of
+  the machine;
 * **ssl-b agents**: the second league's twelve agents on a seeded ssl-b match's percepts, the
   engine beside clingo's bare cycle, and the twelve summed against a 60 Hz frame;
 * **scaling**: synthetic agents of 10 to 10,000 rules, each in a process of its own: grounding
@@ -36,6 +38,7 @@ from __future__ import annotations
 
 import argparse
 import functools
+import itertools
 import json
 import multiprocessing
 import platform
@@ -57,10 +60,10 @@ from ..compiler import CompiledAgent, Selection, compile_agent
 from ..engine import Deliberator, deliberate_fresh
 from ..latency import Latency, summarize
 from ..progress import over, shown
-from ..tools.reference.process import PrologError, PrologProcess
+from ..tools.reference.process import PrologError, PrologProcess, ReferenceAgent
 from ..tools.reference.translate import Tabling
 from ..tools.space import PerceptSpace
-from .common import interleaved, latency, synthetic_agent
+from .common import interleaved, interleaved_times, latency, synthetic_agent
 from .floor import BareAssumed, BareClingo, SparseAssumptions
 
 Symbol = clingo.Symbol
@@ -83,6 +86,7 @@ class BenchConfig:
     world_seconds: float = 120.0
     match_seconds: float = 60.0
     speed_rounds: int = 3  # runs of each speed, in rounds; the fastest is reported
+    blocks: int = 4  # an agent's cycles in blocks, the clingo variants and Prolog in turn
     match_seed: int = 0
     tournament_pairs: int = 2  # pairs of paper v baseline, each match two halves of:
     tournament_half_seconds: float = 30.0
@@ -181,7 +185,11 @@ def bench_ssl_agents(config: BenchConfig, say: Callable[[str], None]) -> dict[st
 
 def measure_variants(agent: CompiledAgent, cycles: Cycles, config: BenchConfig,
                      prolog: PrologProcess | None) -> dict[str, Any]:
-    """Every variant of one agent on the same cycles."""
+    """Every variant of one agent on the same cycles. The cycles after the warm-up are cut
+    into ``config.blocks`` blocks, and the clingo variants (cycle by cycle, in turn) and the
+    Prolog programs timed inside Prolog (each a block at a time) take turns block by block:
+    an anchor's p99 then comes from the same minutes of the machine as the engine's, not from
+    a moment after them."""
     need = config.warmup + config.cycles
     replay = [cycles[i % len(cycles)] for i in range(need)]
     row: dict[str, Any] = {}
@@ -196,22 +204,35 @@ def measure_variants(agent: CompiledAgent, cycles: Cycles, config: BenchConfig,
     steps["clingo-bare"] = lambda i: bare.deliberate(*replay[i])
     steps["clingo-bare-assumed"] = lambda i: assumed.deliberate(*replay[i])
     steps["multishot-sparse"] = lambda i: sparse.deliberate(*replay[i])
-    for name, lat in interleaved(steps, config.cycles, config.warmup).items():
-        row[name] = _figure(lat)
+    # the Prolog programs timed inside Prolog: the reference as it is, and its anchors
+    inside: dict[str, ReferenceAgent] = {}
+    if prolog is not None:
+        inside["prolog-inside"] = prolog.load(agent)
+        for tabling in ANCHORS:
+            inside[f"prolog-{tabling}"] = prolog.load(agent, tabling)
+    for i in range(config.warmup):
+        for step in steps.values():
+            step(i)
+    for program in inside.values():
+        program.timed_cycles(replay[:config.warmup])
+    times: dict[str, list[float]] = {name: [] for name in [*steps, *inside]}
+    blocks = max(1, config.blocks)
+    edges = [config.warmup + config.cycles * k // blocks for k in range(blocks + 1)]
+    for lo, hi in itertools.pairwise(edges):
+        for name, block in interleaved_times(steps, range(lo, hi)).items():
+            times[name].extend(block)
+        for name, program in inside.items():
+            times[name].extend(us / 1000.0 for us in program.timed_cycles(replay[lo:hi]))
+    for name, spent in times.items():
+        row[name] = _figure(summarize(spent))
     row["multishot-sparse"]["fallbacks"] = sparse.fallbacks
     fresh = replay[:config.fresh_cycles + 2]
     row["fresh-control"] = _figure(latency(
         lambda i: deliberate_fresh(agent, *fresh[i]), config.fresh_cycles, warmup=2))
     if prolog is not None:
-        reference = prolog.load(agent)
-        inside = reference.timed_cycles(replay)[config.warmup:]
-        row["prolog-inside"] = _figure(summarize([us / 1000.0 for us in inside]))
+        reference = inside["prolog-inside"]
         row["prolog-roundtrip"] = _figure(latency(
             lambda i: reference.deliberate(*replay[i]), config.cycles, config.warmup))
-        for tabling in ANCHORS:
-            anchor = prolog.load(agent, tabling)
-            inside = anchor.timed_cycles(replay)[config.warmup:]
-            row[f"prolog-{tabling}"] = _figure(summarize([us / 1000.0 for us in inside]))
     return row
 
 
