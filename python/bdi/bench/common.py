@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
 
 from ..latency import Latency, summarize
@@ -46,7 +46,7 @@ def interleaved(steps: dict[str, Callable[[int], object]], count: int, warmup: i
     return {name: summarize(t) for name, t in times.items()}
 
 
-def interleaved_times(steps: dict[str, Callable[[int], object]], indexes: Iterable[int],
+def interleaved_times(steps: Mapping[str, Callable[[int], object]], indexes: Iterable[int],
                       ) -> dict[str, list[float]]:
     """Every step(i) in turn for each i of ``indexes``, and the milliseconds each took."""
     times: dict[str, list[float]] = {name: [] for name in steps}

@@ -216,9 +216,7 @@ def measure_variants(agent: CompiledAgent, cycles: Cycles, config: BenchConfig,
     for program in inside.values():
         program.timed_cycles(replay[:config.warmup])
     times: dict[str, list[float]] = {name: [] for name in [*steps, *inside]}
-    blocks = max(1, config.blocks)
-    edges = [config.warmup + config.cycles * k // blocks for k in range(blocks + 1)]
-    for lo, hi in itertools.pairwise(edges):
+    for lo, hi in _blocks(config.warmup, need, config.blocks):
         for name, block in interleaved_times(steps, range(lo, hi)).items():
             times[name].extend(block)
         for name, program in inside.items():
@@ -285,10 +283,15 @@ def _with_budget(seconds: float, prolog: PrologProcess, work: Callable[[], Any])
 
 
 def _prolog_point(agent: CompiledAgent, replay: Cycles, budget: float,
-                  tabling: Tabling = "reference") -> dict[str, Any] | str:
+                  tabling: Tabling = "reference",
+                  between: Callable[[int, int], None] | None = None, blocks: int = 1,
+                  ) -> dict[str, Any] | str:
     """The Prolog reference, or an anchor, on a scaling replay in a process of its own (so
     that the budget's kill stops it alone): load time and the times inside Prolog after the
-    warm-up, or the one cycle when the first is slow, or what did not finish in budget."""
+    warm-up, or the one cycle when the first is slow, or what did not finish in budget. With
+    ``between``, the cycles after the warm-up are cut into ``blocks`` blocks, and between(lo,
+    hi) runs before Prolog times each block: the engine's turn on the same cycles (its time
+    counts against the budget too)."""
     # the budget bounds the whole point; no request of its own is bounded tighter
     with PrologProcess(timeout=budget) as prolog:
         def run() -> dict[str, Any]:
@@ -299,17 +302,36 @@ def _prolog_point(agent: CompiledAgent, replay: Cycles, budget: float,
             reference.deliberate(*replay[0])  # one cycle first: is it slow?
             if time.perf_counter() - t0 > 1.0:  # then that cycle is the figure
                 inside = [reference.last_micros]
+            elif between is None:
+                inside = reference.timed_cycles(replay)[WARMUP:]
             else:
-                inside = reference.timed_cycles(replay)[20:]
+                reference.timed_cycles(replay[:WARMUP])
+                inside = []
+                for lo, hi in _blocks(WARMUP, len(replay), blocks):
+                    between(lo, hi)
+                    inside += reference.timed_cycles(replay[lo:hi])
             return {"load_s": round(load_s, 3), "cycles": len(inside),
                     "inside": _figure(summarize([us / 1000.0 for us in inside]))}
         point: dict[str, Any] | str = _with_budget(budget, prolog, run)
         return point
 
 
+def _blocks(start: int, end: int, blocks: int) -> list[tuple[int, int]]:
+    """[start, end) cut into ``blocks`` consecutive ranges as even as they come."""
+    count = max(1, blocks)
+    edges = [start + (end - start) * k // count for k in range(count + 1)]
+    return list(itertools.pairwise(edges))
+
+
+#: cycles of a scaling replay run before any is timed
+WARMUP = 20
+
+
 def scaling_point(rules: int, cycles: int, prolog_budget: float, with_prolog: bool,
-                  ) -> dict[str, Any]:
-    """One synthetic agent, measured in a fresh process (so memory is its own)."""
+                  blocks: int = 4) -> dict[str, Any]:
+    """One synthetic agent, measured in a fresh process (so memory is its own). Where the
+    Prolog programs are fast enough to replay, the engine takes turns with each of them, block
+    by block, and its figure is over all its turns."""
     with tempfile.TemporaryDirectory() as tmp:
         path = synthetic_agent(rules, Path(tmp))
         base = rss_mib()
@@ -323,26 +345,36 @@ def scaling_point(rules: int, cycles: int, prolog_budget: float, with_prolog: bo
         space = PerceptSpace(agent.program, 1)
         replay: Cycles = []
         running: Symbol | None = None
-        for _ in range(cycles + 20):
+        for _ in range(cycles + WARMUP):
             percept = tuple(space.sample() or [])
             replay.append((percept, running))
             running = deliberator.cycle(percept, running).running
         del space
         engine = Deliberator(agent)
-        lat = latency(lambda i: engine.deliberate(*replay[i]), cycles, warmup=20)
+        for i in range(WARMUP):
+            engine.deliberate(*replay[i])
+        spent: list[float] = []
+
+        def engine_turn(lo: int, hi: int) -> None:
+            steps = {"engine": lambda i: engine.deliberate(*replay[i])}
+            spent.extend(interleaved_times(steps, range(lo, hi))["engine"])
+
         point: dict[str, Any] = {
             "rules": len(agent.program.beliefs) + len(agent.program.desires)
             + len(agent.program.intentions) + len(agent.program.constraints),
             "sensed_atoms": len(deliberator.sensed), "plan_instances": len(deliberator.plans),
-            "ground_s": round(ground_s, 3), "multishot": _figure(lat),
-            "rss_mib": round(grounded - base, 1),
-            "distinct_percepts": len({frozenset(p) for p, _ in replay[20:]}),
+            "ground_s": round(ground_s, 3), "rss_mib": round(grounded - base, 1),
+            "distinct_percepts": len({frozenset(p) for p, _ in replay[WARMUP:]}),
             "prolog": None, "prolog_tabled": None, "prolog_incremental": None}
         if with_prolog:
-            point["prolog"] = _prolog_point(agent, replay, prolog_budget)
-            for tabling in ANCHORS:
-                point[f"prolog_{tabling}"] = _prolog_point(agent, replay, prolog_budget,
-                                                           tabling)
+            programs: list[tuple[str, Tabling]] = [("prolog", "reference")]
+            programs += [(f"prolog_{tabling}", tabling) for tabling in ANCHORS]
+            for key, tabling in programs:
+                point[key] = _prolog_point(agent, replay, prolog_budget, tabling, engine_turn,
+                                           blocks)
+        if not spent:  # no Prolog program took turns with it
+            engine_turn(WARMUP, len(replay))
+        point["multishot"] = _figure(summarize(spent))
         return point
 
 
@@ -353,7 +385,7 @@ def bench_scaling(config: BenchConfig, with_prolog: bool,
     for size in over(config.sizes, "scaling", quiet=quiet):
         with ProcessPoolExecutor(1, mp_context=context) as pool:
             point = pool.submit(scaling_point, size, config.scaling_cycles,
-                                config.prolog_budget_s, with_prolog).result()
+                                config.prolog_budget_s, with_prolog, config.blocks).result()
         point["size"] = size
         points.append(point)
         say(f"  {size} rules: done")
