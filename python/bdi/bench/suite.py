@@ -288,7 +288,8 @@ def _prolog_point(agent: CompiledAgent, replay: Cycles, budget: float,
                   ) -> dict[str, Any] | str:
     """The Prolog reference, or an anchor, on a scaling replay in a process of its own (so
     that the budget's kill stops it alone): load time and the times inside Prolog after the
-    warm-up, or the one cycle when the first is slow, or what did not finish in budget. With
+    warm-up, or the one cycle when the first is slow (over 1 s, or slow enough that the replay
+    would take more than half the budget), or what did not finish in budget. With
     ``between``, the cycles after the warm-up are cut into ``blocks`` blocks, and between(lo,
     hi) runs before Prolog times each block: the engine's turn on the same cycles (its time
     counts against the budget too)."""
@@ -300,8 +301,9 @@ def _prolog_point(agent: CompiledAgent, replay: Cycles, budget: float,
             load_s = time.perf_counter() - t0
             t0 = time.perf_counter()
             reference.deliberate(*replay[0])  # one cycle first: is it slow?
-            if time.perf_counter() - t0 > 1.0:  # then that cycle is the figure
-                inside = [reference.last_micros]
+            first = time.perf_counter() - t0
+            if first > 1.0 or first * len(replay) > budget / 2:  # a replay would not finish
+                inside = [reference.last_micros]  # in its budget: that cycle is the figure
             elif between is None:
                 inside = reference.timed_cycles(replay)[WARMUP:]
             else:
