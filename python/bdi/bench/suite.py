@@ -183,6 +183,17 @@ def bench_ssl_agents(config: BenchConfig, say: Callable[[str], None]) -> dict[st
 # --------------------------------------------------------------------------- variants
 
 
+def _blocks(start: int, end: int, blocks: int) -> list[tuple[int, int]]:
+    """[start, end) cut into ``blocks`` consecutive ranges as even as they come."""
+    count = max(1, blocks)
+    edges = [start + (end - start) * k // count for k in range(count + 1)]
+    return list(itertools.pairwise(edges))
+
+
+#: cycles of a scaling replay run before any is timed
+WARMUP = 20
+
+
 def measure_variants(agent: CompiledAgent, cycles: Cycles, config: BenchConfig,
                      prolog: PrologProcess | None) -> dict[str, Any]:
     """Every variant of one agent on the same cycles. The cycles after the warm-up are cut
@@ -283,16 +294,15 @@ def _with_budget(seconds: float, prolog: PrologProcess, work: Callable[[], Any])
 
 
 def _prolog_point(agent: CompiledAgent, replay: Cycles, budget: float,
-                  tabling: Tabling = "reference",
-                  between: Callable[[int, int], None] | None = None, blocks: int = 1,
+                  tabling: Tabling, between: Callable[[int, int], None], blocks: int,
                   ) -> dict[str, Any] | str:
     """The Prolog reference, or an anchor, on a scaling replay in a process of its own (so
     that the budget's kill stops it alone): load time and the times inside Prolog after the
     warm-up, or the one cycle when the first is slow (over 1 s, or slow enough that the replay
-    would take more than half the budget), or what did not finish in budget. With
-    ``between``, the cycles after the warm-up are cut into ``blocks`` blocks, and between(lo,
-    hi) runs before Prolog times each block: the engine's turn on the same cycles (its time
-    counts against the budget too)."""
+    would take more than half the budget), or what did not finish in budget. The cycles after
+    the warm-up are cut into ``blocks`` blocks, and between(lo, hi) runs before Prolog times
+    each block: the engine's turn on the same cycles (its time counts against the budget
+    too)."""
     # the budget bounds the whole point; no request of its own is bounded tighter
     with PrologProcess(timeout=budget) as prolog:
         def run() -> dict[str, Any]:
@@ -304,8 +314,6 @@ def _prolog_point(agent: CompiledAgent, replay: Cycles, budget: float,
             first = time.perf_counter() - t0
             if first > 1.0 or first * len(replay) > budget / 2:  # a replay would not finish
                 inside = [reference.last_micros]  # in its budget: that cycle is the figure
-            elif between is None:
-                inside = reference.timed_cycles(replay)[WARMUP:]
             else:
                 reference.timed_cycles(replay[:WARMUP])
                 inside = []
@@ -316,17 +324,6 @@ def _prolog_point(agent: CompiledAgent, replay: Cycles, budget: float,
                     "inside": _figure(summarize([us / 1000.0 for us in inside]))}
         point: dict[str, Any] | str = _with_budget(budget, prolog, run)
         return point
-
-
-def _blocks(start: int, end: int, blocks: int) -> list[tuple[int, int]]:
-    """[start, end) cut into ``blocks`` consecutive ranges as even as they come."""
-    count = max(1, blocks)
-    edges = [start + (end - start) * k // count for k in range(count + 1)]
-    return list(itertools.pairwise(edges))
-
-
-#: cycles of a scaling replay run before any is timed
-WARMUP = 20
 
 
 def scaling_point(rules: int, cycles: int, prolog_budget: float, with_prolog: bool,
