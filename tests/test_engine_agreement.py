@@ -167,3 +167,27 @@ def test_sampled_percepts_vary_whatever_the_agents_size(tmp_path: Path, rules: i
     space = PerceptSpace(agent.program, 1, ground_limit=None)
     draws = [tuple(space.sample() or []) for _ in range(30)]
     assert len(set(draws)) >= 25
+
+
+@pytest.mark.parametrize("capacity", [0, 2, 1 << 16])
+def test_a_percept_is_looked_up_alike_by_identity_and_by_value(capacity: int) -> None:
+    """SymbolMap.get_all gives every atom's value whether the object was seen before (found by
+    its id), is a new object equal to a known symbol (by value), or is unknown (None), at any
+    capacity of remembered objects."""
+    from clingo import Function, Number
+
+    from bdi.symbols import SymbolMap
+
+    known = [Function("see", [Number(i)]) for i in range(4)]
+    table = SymbolMap(((sym, 10 + i) for i, sym in enumerate(known)), capacity=capacity)
+    cases = [
+        (known, [10, 11, 12, 13]),  # first seen: by value, then remembered
+        (known, [10, 11, 12, 13]),  # the same objects again: by identity (within capacity)
+        ([Function("see", [Number(2)]), known[0]], [12, 10]),  # a new equal object
+        ([Function("see", [Number(9)]), known[3]], [None, 13]),  # an unknown atom
+        ([], []),
+    ]
+    for percept, expected in cases:
+        assert table.get_all(percept) == expected
+        assert [table.get(atom) for atom in percept] == expected
+    assert len(table._kept) == min(capacity, 5)  # what it remembers stays within capacity

@@ -11,7 +11,7 @@ the caller builds new objects every time).
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator
+from collections.abc import Iterable, Iterator, Sequence
 from typing import Generic, TypeVar
 
 import clingo
@@ -20,12 +20,18 @@ V = TypeVar("V")
 
 
 class SymbolMap(Generic[V]):
-    """A fixed map from symbols to values, with a fast path for symbol objects seen before."""
+    """A fixed map from symbols to values, with a fast path for symbol objects seen before.
+
+    An object found by value is remembered by its ``id`` with its value (and kept alive, so
+    that no other object can take that ``id`` while it is remembered): ``get_all`` then looks
+    a whole percept up by identity in one pass of C-level calls."""
 
     def __init__(self, items: Iterable[tuple[clingo.Symbol, V]], capacity: int = 1 << 16,
                  ) -> None:
         self._by_value: dict[clingo.Symbol, V] = dict(items)
-        self._by_object: dict[int, tuple[clingo.Symbol, V | None]] = {}
+        #: the value of every remembered object, by its id; and the objects, kept alive
+        self._by_id: dict[int, V] = {}
+        self._kept: list[clingo.Symbol] = []
         self.capacity = capacity
 
     def __len__(self) -> int:
@@ -35,13 +41,23 @@ class SymbolMap(Generic[V]):
         return iter(self._by_value)
 
     def get(self, symbol: clingo.Symbol) -> V | None:
-        entry = self._by_object.get(id(symbol))
-        if entry is not None and entry[0] is symbol:
-            return entry[1]
+        value = self._by_id.get(id(symbol))  # a remembered id is this very object
+        if value is not None:
+            return value
         value = self._by_value.get(symbol)
-        if len(self._by_object) < self.capacity:
-            self._by_object[id(symbol)] = (symbol, value)
+        if value is not None and len(self._kept) < self.capacity:
+            self._kept.append(symbol)
+            self._by_id[id(symbol)] = value
         return value
+
+    def get_all(self, symbols: Sequence[clingo.Symbol]) -> list[V | None]:
+        """``[get(s) for s in symbols]``, by identity where it can (the caller's percept atoms
+        are mostly the objects of earlier cycles)."""
+        found = list(map(self._by_id.get, map(id, symbols)))
+        if None in found:
+            get = self.get
+            found = [v if v is not None else get(s) for s, v in zip(symbols, found, strict=True)]
+        return found
 
     def items(self) -> Iterable[tuple[clingo.Symbol, V]]:
         return self._by_value.items()

@@ -144,8 +144,7 @@ class Deliberator:
         if percept == self._last_percept:
             true = self._last_true
         else:
-            get = self._sensed_map.get
-            found = [get(atom) for atom in percept]
+            found = self._sensed_map.get_all(percept)
             if None in found:
                 unknown = [a for a, lit in zip(percept, found, strict=True) if lit is None]
                 raise UnknownAtoms(sorted(set(unknown)))
