@@ -54,6 +54,10 @@ def test_a_tiny_benchmark_run(tmp_path: Path) -> None:
     assert speed["traced_to_world"] == pytest.approx(
         speed["match_traced"] / speed["world_standing"], abs=0.001)
     assert 0 < speed["kickoff_s"] < 60
+    # the floor: the same match's world and solves alone are faster than the match, and the
+    # world it drove is slower than the world standing still
+    assert speed["match_reuse_models"] < speed["match_floor"] < speed["match_own_world"]
+    assert speed["match_own_world"] < speed["world_standing"] and speed["floor_solves"] > 0
     tournament = results["tournament"]
     assert tournament["matches"] == 2 and tournament["same_scores"]
     assert all(tournament["runs"][w]["matches_per_minute"] > 0 for w in ("0", "1", "2"))

@@ -20,12 +20,17 @@ ground program and the same cycles:
 
 from __future__ import annotations
 
+import time
 from collections.abc import Sequence
+from dataclasses import dataclass
 
 import clingo
 
+from soccersim.actions import Command
+
 from ..compiler import CompiledAgent
 from ..engine.assumptions import Literals, PerceptAssumptions
+from ..engine.deliberator import Deliberator
 from ..engine.ground import ground, running_literals, sensed_literals
 from ..engine.results import Deliberation
 from ..engine.solve import ModelReader
@@ -133,3 +138,67 @@ class SparseAssumptions:
         if sum(1 for sym in shown if sym.name in names) != len(percept):
             self.fallbacks += 1  # a free atom made true: the engine's model is not this one
         return self._reader.read([sym for sym in shown if sym.name not in names])
+
+
+@dataclass(frozen=True)
+class MatchFloor:
+    """A match's floor, in wall seconds: its world replayed with its commands, and its solves
+    replayed, for ``seconds`` simulated seconds (``frames`` frames, ``solves`` solves)."""
+
+    seconds: float
+    frames: int
+    solves: int
+    world_s: float
+    solves_s: float
+
+    @property
+    def world_speed(self) -> float:
+        """The match's own world alone, in simulated seconds per wall second."""
+        return self.seconds / self.world_s
+
+    @property
+    def speed(self) -> float:
+        """The match with a free executive layer, in simulated seconds per wall second."""
+        return self.seconds / (self.world_s + self.solves_s)
+
+
+def match_floor(seed: int, seconds: float) -> MatchFloor:
+    """Play a one-half paper match of ``seconds`` (4 against 4, reusing recent models as `bdi
+    match` does), then time its world replayed with its commands and its solves replayed."""
+    from soccersim import Simulation
+
+    from ..match import Match, MatchOptions
+
+    options = MatchOptions(seed=seed, halves=1, half_seconds=seconds)
+    match = Match(options)
+    sent: list[list[tuple[str, int, Command]]] = []
+    solved: list[tuple[int, Sequence[Symbol], Symbol | None]] = []
+    try:
+        while not match.sim.finished:
+            report = match.step()
+            sent.append([(a.team, a.number, s.action)
+                         for a, s in zip(match.agents, report.steps, strict=True)
+                         if s.commanded])
+            solved.extend((i, s.percept, s.was_running) for i, s in enumerate(report.steps)
+                          if s.cycle is not None and s.cycle.solved)
+    finally:
+        match.close()
+    played = match.sim
+    sim = Simulation(match.config, seed=seed)
+    clock = time.perf_counter
+    start = clock()
+    while not sim.finished:
+        frame = sim.step_frame()
+        for team, number, action in sent[frame.index]:
+            sim.send(team, number, action)
+    world_s = clock() - start
+    if sim.frame != played.frame or sim.score != played.score:
+        raise RuntimeError(f"the replayed world is not the match's: {sim.frame} frames and "
+                           f"{sim.score}, where the match had {played.frame} and "
+                           f"{played.score}")
+    engines = [Deliberator(a.agent, budget=a.deliberator.budget) for a in match.agents]
+    start = clock()
+    for i, percept, running in solved:
+        engines[i].deliberate(percept, running)
+    solves_s = clock() - start
+    return MatchFloor(played.time, played.frame, len(solved), world_s, solves_s)

@@ -25,8 +25,9 @@ seeded sequence of (percept, running plan) cycles:
 * **stability**: one agent for 100,000 cycles, latency and memory early and late;
 * **speed**: the world alone and a whole 4-against-4 match, in simulated seconds per wall second
   (deliberating every frame, reusing the models of recent cycles, with the trace, with the
-  trace and the recording, the last two also as ratios to the world alone), a 6-against-6
-  ssl-b match (each the fastest of three runs, the runs in rounds), and the time
+  trace and the recording, the last two also as ratios to the world alone), the match's floor
+  (its own world replayed with its commands, and with its solves replayed: bench/floor.py), a
+  6-against-6 ssl-b match (each the fastest of three runs, the runs in rounds), and the time
   `bdi match --out` takes to the end of a six-frame match;
 * **tournament**: matches a minute on Ray with 1 and 2 workers (the Ray instance's start timed
   apart), and with 0 (one after the other in this process).
@@ -64,7 +65,7 @@ from ..tools.reference.process import PrologError, PrologProcess, ReferenceAgent
 from ..tools.reference.translate import Tabling
 from ..tools.space import PerceptSpace
 from .common import interleaved, interleaved_times, latency, synthetic_agent
-from .floor import BareAssumed, BareClingo, SparseAssumptions
+from .floor import BareAssumed, BareClingo, SparseAssumptions, match_floor
 
 Symbol = clingo.Symbol
 Cycles = list[tuple[tuple[Symbol, ...], Symbol | None]]
@@ -422,7 +423,8 @@ def stability_run(cycles: int) -> dict[str, Any]:
 
 #: the speeds a round of bench_speed measures (simulated seconds per wall second)
 SPEEDS = ("world_standing", "world_driving", "match_every_frame", "match_reuse_models",
-          "match_traced", "match_traced_recorded", "ssl_b_match")
+          "match_traced", "match_traced_recorded", "ssl_b_match", "match_own_world",
+          "match_floor")
 
 
 def speed_round(config: BenchConfig) -> dict[str, float]:
@@ -452,6 +454,9 @@ def speed_round(config: BenchConfig) -> dict[str, float]:
                                               record=Path(folder) / "match.rrd").speed
     speed["ssl_b_match"] = play(MatchOptions(league="ssl-b", players=6, seed=config.match_seed,
                                              halves=1, half_seconds=config.match_seconds)).speed
+    floor = match_floor(config.match_seed, config.match_seconds)
+    speed["match_own_world"], speed["match_floor"] = floor.world_speed, floor.speed
+    speed["floor_solves"] = floor.solves  # the same in every round
     return speed
 
 
@@ -471,6 +476,8 @@ def bench_speed(config: BenchConfig) -> dict[str, Any]:
     world = speed["world_standing"]
     speed["traced_to_world"] = round(speed["match_traced"] / world, 3)
     speed["traced_recorded_to_world"] = round(speed["match_traced_recorded"] / world, 3)
+    speed["floor_to_world"] = round(speed["match_floor"] / world, 3)
+    speed["floor_solves"] = rounds[0]["floor_solves"]
     speed["kickoff_s"] = kickoff_seconds()
     return speed
 
@@ -616,6 +623,9 @@ def table(results: dict[str, Any]) -> str:
         f"({sp['traced_to_world']}x the world alone), with its trace and recording "
         f"{sp['match_traced_recorded']}x ({sp['traced_recorded_to_world']}x); bdi match --out "
         f"to the end of a six-frame match {sp['kickoff_s']} s")
+    add(f"  its floor, an executive layer that costs nothing: the match's own world replayed with "
+        f"its commands {sp['match_own_world']}x, with its {sp['floor_solves']} solves replayed "
+        f"{sp['match_floor']}x ({sp['floor_to_world']}x the world alone)")
     t = results["tournament"]
     runs = t["runs"]
     add("")
@@ -724,7 +734,8 @@ def goals(results: dict[str, Any]) -> list[dict[str, Any]]:
         found.append({"goal": f"a 4-against-4 match {name} at least {bound:.2f}x the world "
                               f"alone's speed ({bound * 200:.0f}x real time on a 200x world)",
                       "value": f"{ratio:.3f}x ({sp[f'match_{key}']}x real time, the world "
-                               f"{sp['world_standing']}x)", "met": ratio >= bound})
+                               f"{sp['world_standing']}x; the match's floor "
+                               f"{sp['floor_to_world']:.3f}x)", "met": ratio >= bound})
     ssl = sp["ssl_b_match"]
     found.append({"goal": "a 6-against-6 ssl-b match at least 5x real time",
                   "value": f"{ssl}x", "met": ssl >= 5.0})
