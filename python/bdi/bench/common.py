@@ -39,11 +39,16 @@ def interleaved(steps: dict[str, Callable[[int], object]], count: int, warmup: i
     """Run every step(i) in turn for each i, warmup + count times: the variants share the
     machine's state from moment to moment (a load that comes and goes weighs on them alike),
     so their ratios are fair; statistics over the last count runs, in milliseconds."""
-    for i in range(warmup):
-        for step in steps.values():
-            step(i)
+    warm_up(steps, warmup)
     times = interleaved_times(steps, range(warmup, warmup + count))
     return {name: summarize(t) for name, t in times.items()}
+
+
+def warm_up(steps: Mapping[str, Callable[[int], object]], count: int) -> None:
+    """Every step(i) in turn for the first ``count`` indexes, untimed."""
+    for i in range(count):
+        for step in steps.values():
+            step(i)
 
 
 def interleaved_times(steps: Mapping[str, Callable[[int], object]], indexes: Iterable[int],

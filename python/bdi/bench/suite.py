@@ -64,7 +64,7 @@ from ..progress import over, shown
 from ..tools.reference.process import PrologError, PrologProcess, ReferenceAgent
 from ..tools.reference.translate import Tabling
 from ..tools.space import PerceptSpace
-from .common import interleaved, interleaved_times, latency, synthetic_agent
+from .common import interleaved, interleaved_times, latency, synthetic_agent, warm_up
 from .floor import BareAssumed, BareClingo, SparseAssumptions, match_floor
 
 Symbol = clingo.Symbol
@@ -222,9 +222,7 @@ def measure_variants(agent: CompiledAgent, cycles: Cycles, config: BenchConfig,
         inside["prolog-inside"] = prolog.load(agent)
         for tabling in ANCHORS:
             inside[f"prolog-{tabling}"] = prolog.load(agent, tabling)
-    for i in range(config.warmup):
-        for step in steps.values():
-            step(i)
+    warm_up(steps, config.warmup)
     for program in inside.values():
         program.timed_cycles(replay[:config.warmup])
     times: dict[str, list[float]] = {name: [] for name in [*steps, *inside]}
@@ -467,9 +465,9 @@ def bench_speed(config: BenchConfig) -> dict[str, Any]:
     every run kept; the match's ratios to the world alone are those of the fastest runs; and
     the time to the kick-off."""
     rounds = [speed_round(config) for _ in range(max(1, config.speed_rounds))]
-    speed: dict[str, Any] = {key: round(max(r[key] for r in rounds), 2) for key in SPEEDS}
-    speed["world_standing"] = round(speed["world_standing"], 1)
-    speed["world_driving"] = round(speed["world_driving"], 1)
+    digits = {"world_standing": 1, "world_driving": 1}  # the world's speeds are in hundreds
+    speed: dict[str, Any] = {key: round(max(r[key] for r in rounds), digits.get(key, 2))
+                             for key in SPEEDS}
     speed["reuse_share"] = round(rounds[0]["reuse_share"], 3)  # the same in every round
     speed["rounds"] = len(rounds)
     speed["runs"] = {key: [round(r[key], 2) for r in rounds] for key in SPEEDS}
