@@ -134,3 +134,26 @@ def test_interleaved_steps_take_turns_on_each_cycle() -> None:
                      ("engine", 5), ("floor", 5)]
     assert {name: len(t) for name, t in times.items()} == {"engine": 3, "floor": 3}
     assert all(t >= 0 for spent in times.values() for t in spent)
+
+
+@pytest.mark.parametrize(("before", "after", "expected"), [
+    # user nice system idle iowait irq softirq steal: 200 ticks pass, 50 of them stolen
+    ("cpu  100 0 50 800 0 0 0 50 0 0\ncpu0 1 2 3\n", "cpu  200 0 50 850 0 0 0 100 0 0\n", 0.25),
+    ("cpu  100 0 50 800 0 0 0 50\n", "cpu  100 0 50 800 0 0 0 50\n", None),  # no time passed
+    ("cpu  1 2 3\n", "cpu  1 2 3\n", None),  # a kernel that does not count steal time
+    (None, None, None),  # no /proc/stat
+])
+def test_the_share_of_cpu_time_stolen_by_the_hypervisor(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch, before: str | None, after: str | None,
+        expected: float | None) -> None:
+    from bdi.bench import common
+
+    stat = tmp_path / "stat"
+    monkeypatch.setattr(common, "PROC_STAT", stat)
+    if before is not None:
+        stat.write_text(before)
+    shares: dict[str, float] = {}
+    with common.stolen_share(shares, "part"):
+        if after is not None:
+            stat.write_text(after)
+    assert shares.get("part") == expected

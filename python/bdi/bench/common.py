@@ -1,9 +1,11 @@
-"""Shared pieces of the benchmarks: synthetic agents of a given size, and timing a step."""
+"""Shared pieces of the benchmarks: synthetic agents of a given size, timing a step, and how
+much of the machine's CPU time the hypervisor took while a part of the bench ran."""
 
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Callable, Iterable, Iterator, Mapping
+from contextlib import contextmanager
 from pathlib import Path
 
 from ..latency import Latency, summarize
@@ -67,3 +69,35 @@ def interleaved_times(steps: Mapping[str, Callable[[int], object]], indexes: Ite
 def latency(step: Callable[[int], object], count: int, warmup: int) -> Latency:
     """Run step(i) warmup + count times; statistics over the last count runs, in milliseconds."""
     return interleaved({"step": step}, count, warmup)["step"]
+
+
+#: the kernel's CPU times since boot, summed over every CPU (Linux; elsewhere there is none)
+PROC_STAT = Path("/proc/stat")
+
+
+def cpu_times() -> tuple[int, int] | None:
+    """The machine's CPU time so far and the part of it stolen (in ticks): /proc/stat's first
+    line, user to steal (a virtual machine's CPU that the hypervisor gave to others), or None
+    where the kernel does not say."""
+    try:
+        fields = PROC_STAT.read_text().split("\n", 1)[0].split()
+    except OSError:
+        return None
+    if len(fields) < 9 or fields[0] != "cpu":
+        return None
+    ticks = [int(f) for f in fields[1:9]]  # user nice system idle iowait irq softirq steal
+    return sum(ticks), ticks[7]
+
+
+@contextmanager
+def stolen_share(into: dict[str, float], part: str) -> Iterator[None]:
+    """Record in ``into[part]`` the share of the machine's CPU time stolen by the hypervisor
+    while the block ran (nothing where the kernel does not say): a contended host slows a
+    part of the bench by that much and more, and its speeds say so only through this."""
+    before = cpu_times()
+    try:
+        yield
+    finally:
+        after = cpu_times()
+        if before is not None and after is not None and after[0] > before[0]:
+            into[part] = round((after[1] - before[1]) / (after[0] - before[0]), 3)

@@ -64,7 +64,14 @@ from ..progress import over, shown
 from ..tools.reference.process import PrologError, PrologProcess, ReferenceAgent
 from ..tools.reference.translate import Tabling
 from ..tools.space import PerceptSpace
-from .common import interleaved, interleaved_times, latency, synthetic_agent, warm_up
+from .common import (
+    interleaved,
+    interleaved_times,
+    latency,
+    stolen_share,
+    synthetic_agent,
+    warm_up,
+)
 from .floor import BareAssumed, BareClingo, SparseAssumptions, match_floor
 
 Symbol = clingo.Symbol
@@ -551,6 +558,10 @@ def table(results: dict[str, Any]) -> str:
     out: list[str] = []
     add = out.append
     add(f"bdi bench, {results['date']}, {results['machine']}")
+    stolen = results.get("stolen")
+    if stolen:
+        add("CPU time the hypervisor took from this machine (its steal time, /proc/stat), by part: "
+            + ", ".join(f"{part} {share:.0%}" for part, share in stolen.items()))
     add("")
     add("Per-cycle deliberation latency, median / p99 in ms (ratio of p99 to multishot-aggregate)")
     add(f"{'agent':<28}" + "".join(f"{v:>22}" for v in VARIANTS))
@@ -770,23 +781,32 @@ def run(config: BenchConfig, with_prolog: bool = True,
         "machine": f"{platform.machine()}, {multiprocessing.cpu_count()} cores, "
                    f"Python {platform.python_version()}, clingo {clingo.__version__}",
         "config": asdict(config)}
+    #: per part of the bench, the share of the machine's CPU time the hypervisor took
+    stolen: dict[str, float] = {}
     say("agents ...")
     prolog = PrologProcess(timeout=config.prolog_budget_s) if with_prolog else None
     try:
-        results["agents"] = bench_agents(config, prolog, say, quiet)
+        with stolen_share(stolen, "agents"):
+            results["agents"] = bench_agents(config, prolog, say, quiet)
     finally:
         if prolog is not None:
             prolog.close()
     results["team_per_frame"] = team_per_frame(results["agents"])
-    results["ssl_agents"] = bench_ssl_agents(config, say)
+    with stolen_share(stolen, "ssl_agents"):
+        results["ssl_agents"] = bench_ssl_agents(config, say)
     say("scaling ...")
-    results["scaling"] = bench_scaling(config, with_prolog, say, quiet)
+    with stolen_share(stolen, "scaling"):
+        results["scaling"] = bench_scaling(config, with_prolog, say, quiet)
     say("stability ...")
-    results["stability"] = stability_run(config.stability_cycles)
+    with stolen_share(stolen, "stability"):
+        results["stability"] = stability_run(config.stability_cycles)
     say("speed ...")
-    results["speed"] = bench_speed(config)
+    with stolen_share(stolen, "speed"):
+        results["speed"] = bench_speed(config)
     say("tournament ...")
-    results["tournament"] = bench_tournament(config)
+    with stolen_share(stolen, "tournament"):
+        results["tournament"] = bench_tournament(config)
+    results["stolen"] = stolen
     results["goals"] = goals(results)
     results["seconds"] = round(time.perf_counter() - start, 1)
     return results
