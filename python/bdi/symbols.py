@@ -65,22 +65,34 @@ class SymbolMap(Generic[V]):
 
 class SymbolText:
     """``str(symbol)``, remembered: traces and recordings print the same few hundred symbols
-    every cycle, and printing one is a call into libclingo."""
+    every cycle, and printing one is a call into libclingo. An object printed before is
+    remembered by its id (and kept alive, so that no other object takes that id)."""
 
     def __init__(self, capacity: int = 1 << 16) -> None:
-        self._by_object: dict[int, tuple[clingo.Symbol, str]] = {}
+        self._by_id: dict[int, str] = {}
+        self._kept: list[clingo.Symbol] = []
         self._by_value: dict[clingo.Symbol, str] = {}
         self.capacity = capacity
 
     def __call__(self, symbol: clingo.Symbol) -> str:
-        entry = self._by_object.get(id(symbol))
-        if entry is not None and entry[0] is symbol:
-            return entry[1]
+        text = self._by_id.get(id(symbol))
+        if text is not None:
+            return text
         text = self._by_value.get(symbol)
         if text is None:
             text = str(symbol)
             if len(self._by_value) < self.capacity:
                 self._by_value[symbol] = text
-        if len(self._by_object) < self.capacity:
-            self._by_object[id(symbol)] = (symbol, text)
+        if len(self._kept) < self.capacity:
+            self._kept.append(symbol)
+            self._by_id[id(symbol)] = text
         return text
+
+    def all(self, symbols: Sequence[clingo.Symbol]) -> tuple[str, ...]:
+        """``tuple(map(self, symbols))``, in one pass by identity where it can (a model's
+        beliefs and a percept's atoms are mostly objects printed before)."""
+        found = tuple(map(self._by_id.get, map(id, symbols)))
+        if None in found:
+            found = tuple(t if t is not None else self(s)
+                          for s, t in zip(symbols, found, strict=True))
+        return found  # type: ignore[return-value]

@@ -3,6 +3,8 @@ Deliberation."""
 
 from __future__ import annotations
 
+import bisect
+import itertools
 from collections.abc import Iterable, Sequence
 from dataclasses import replace
 from typing import Any
@@ -34,17 +36,21 @@ class BeliefReader:
                       if (facts or not atom.is_fact) and atom.symbol.name != RUNNING
                       and not atom.symbol.name.startswith(INTERNAL_PREFIX))
         self._rank = {sym: i for i, sym in enumerate(kept)}
-        self._by_value: dict[int, tuple[int, Symbol]] | None = None
+        self._kept = kept
+        #: each kept atom's rank by its symbol's value (None: read the symbols instead)
+        self._rank_by_value: dict[int, int] | None = None
         if all(hasattr(sym, "_rep") for sym in kept):
-            self._by_value = {sym._rep: (i, sym) for i, sym in enumerate(kept)}
+            self._rank_by_value = {sym._rep: i for i, sym in enumerate(kept)}
 
     def read(self, model: clingo.Model) -> tuple[Symbol, ...]:
         atoms = model.symbols(atoms=True)
         values = getattr(atoms, "_p_symbols", None)
-        if values is not None and self._by_value is not None:
-            get = self._by_value.get
-            return _in_rank_order([entry for value in values
-                                   if (entry := get(value)) is not None])
+        if values is not None and self._rank_by_value is not None:
+            # every step in C: the ranks of the true atoms (-1: not a belief), sorted, and
+            # the beliefs they stand for
+            ranks = sorted(map(self._rank_by_value.get, values, itertools.repeat(-1)))
+            kept = ranks[bisect.bisect_left(ranks, 0):]
+            return tuple(map(self._kept.__getitem__, kept))
         return self.read_symbols(atoms)
 
     def read_symbols(self, atoms: Iterable[Symbol]) -> tuple[Symbol, ...]:

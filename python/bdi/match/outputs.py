@@ -102,7 +102,7 @@ class FrameText:
         last = self._beliefs.get(name)
         if last is not None and last[0] is beliefs:
             return last[1]
-        printed = tuple(map(self.text, beliefs))
+        printed = self.text.all(beliefs)
         self._beliefs[name] = (beliefs, printed)
         return printed
 

@@ -16,7 +16,7 @@ import gzip
 import io
 import json
 import zlib
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from pathlib import Path
 from typing import Any, BinaryIO
 
@@ -27,6 +27,7 @@ from ..errors import BdiError
 from ..executive.agent import Step
 from ..language import AgentProgram
 from ..language.sources import content_hash, regular_file
+from ..symbols import SymbolText
 
 Text = Callable[[clingo.Symbol], str]
 
@@ -79,6 +80,9 @@ class StepRecords:
 
     def __init__(self, text: Text = str) -> None:
         self.text = text
+        #: a percept's atoms printed: in one pass where the printer remembers objects
+        self._print_all: Callable[[Sequence[clingo.Symbol]], Iterable[str]] = (
+            text.all if isinstance(text, SymbolText) else lambda atoms: map(text, atoms))
         self._percepts: dict[str, tuple[tuple[clingo.Symbol, ...], list[str]]] = {}
         self._deliberations: dict[str, tuple[Deliberation, dict[str, Any]]] = {}
 
@@ -86,7 +90,7 @@ class StepRecords:
         last = self._percepts.get(agent)
         if last is not None and last[0] == percept:
             return last[1]
-        printed = sorted(map(self.text, percept))
+        printed = sorted(self._print_all(percept))
         self._percepts[agent] = (percept, printed)
         return printed
 
