@@ -69,6 +69,10 @@ def test_a_tiny_benchmark_run(tmp_path: Path) -> None:
         "a 6-against-6 ssl-b match at least 5x real time"}
     text = table(results)
     assert "paper/1-striker" in text and "Goals" in text and "Tournament throughput" in text
+    # what the machine was during each part is in the results and under the table's title
+    parts = {"agents", "ssl_agents", "scaling", "stability", "speed", "tournament"}
+    assert set(results["machine_by_part"]) == parts and "The machine by part" in text
+    assert "its floor, an executive layer that costs nothing" in text
     json.dumps(results)  # what make bench writes
 
 
@@ -143,7 +147,7 @@ def test_interleaved_steps_take_turns_on_each_cycle() -> None:
     ("cpu  1 2 3\n", "cpu  1 2 3\n", None),  # a kernel that does not count steal time
     (None, None, None),  # no /proc/stat
 ])
-def test_the_share_of_cpu_time_stolen_by_the_hypervisor(
+def test_what_the_machine_was_while_a_part_ran(
         tmp_path: Path, monkeypatch: pytest.MonkeyPatch, before: str | None, after: str | None,
         expected: float | None) -> None:
     from bdi.bench import common
@@ -152,8 +156,8 @@ def test_the_share_of_cpu_time_stolen_by_the_hypervisor(
     monkeypatch.setattr(common, "PROC_STAT", stat)
     if before is not None:
         stat.write_text(before)
-    shares: dict[str, float] = {}
-    with common.stolen_share(shares, "part"):
+    seen: dict[str, dict[str, float]] = {}
+    with common.watched(seen, "part"):
         if after is not None:
             stat.write_text(after)
-    assert shares.get("part") == expected
+    assert seen["part"].get("stolen") == expected and seen["part"]["pace_ms"] > 0

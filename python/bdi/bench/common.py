@@ -74,6 +74,9 @@ def latency(step: Callable[[int], object], count: int, warmup: int) -> Latency:
 #: the kernel's CPU times since boot, summed over every CPU (Linux; elsewhere there is none)
 PROC_STAT = Path("/proc/stat")
 
+#: the steps of the loop that times the interpreter (``pace_ms``)
+PACE_STEPS = 1_000_000
+
 
 def cpu_times() -> tuple[int, int] | None:
     """The machine's CPU time so far and the part of it stolen (in ticks): /proc/stat's first
@@ -89,15 +92,31 @@ def cpu_times() -> tuple[int, int] | None:
     return sum(ticks), ticks[7]
 
 
+def pace_ms(runs: int = 3) -> float:
+    """How long the interpreter takes for a loop of PACE_STEPS additions, the fastest of
+    ``runs``, in ms: the same code, so a slower figure is a slower machine (a host that gives
+    this virtual machine less, in ways steal time does not count)."""
+    best = float("inf")
+    for _ in range(runs):
+        start = time.perf_counter()
+        total = 0
+        for i in range(PACE_STEPS):
+            total += i
+        best = min(best, time.perf_counter() - start)
+    return round(best * 1000.0, 1)
+
+
 @contextmanager
-def stolen_share(into: dict[str, float], part: str) -> Iterator[None]:
-    """Record in ``into[part]`` the share of the machine's CPU time stolen by the hypervisor
-    while the block ran (nothing where the kernel does not say): a contended host slows a
-    part of the bench by that much and more, and its speeds say so only through this."""
-    before = cpu_times()
+def watched(into: dict[str, dict[str, float]], part: str) -> Iterator[None]:
+    """Record in ``into[part]`` what the machine was while the block ran: ``pace_ms`` before
+    and after it (the slower), and the share of its CPU time the hypervisor stole (where the
+    kernel says): a part of the bench that ran on a slowed machine says so."""
+    before, pace = cpu_times(), pace_ms()
     try:
         yield
     finally:
         after = cpu_times()
+        seen: dict[str, float] = {"pace_ms": max(pace, pace_ms())}
         if before is not None and after is not None and after[0] > before[0]:
-            into[part] = round((after[1] - before[1]) / (after[0] - before[0]), 3)
+            seen["stolen"] = round((after[1] - before[1]) / (after[0] - before[0]), 3)
+        into[part] = seen

@@ -65,12 +65,13 @@ from ..tools.reference.process import PrologError, PrologProcess, ReferenceAgent
 from ..tools.reference.translate import Tabling
 from ..tools.space import PerceptSpace
 from .common import (
+    PACE_STEPS,
     interleaved,
     interleaved_times,
     latency,
-    stolen_share,
     synthetic_agent,
     warm_up,
+    watched,
 )
 from .floor import BareAssumed, BareClingo, SparseAssumptions, match_floor
 
@@ -558,10 +559,12 @@ def table(results: dict[str, Any]) -> str:
     out: list[str] = []
     add = out.append
     add(f"bdi bench, {results['date']}, {results['machine']}")
-    stolen = results.get("stolen")
-    if stolen:
-        add("CPU time the hypervisor took from this machine (its steal time, /proc/stat), by part: "
-            + ", ".join(f"{part} {share:.0%}" for part, share in stolen.items()))
+    machine = results.get("machine_by_part")
+    if machine:
+        add(f"The machine by part (a loop of {PACE_STEPS:,} additions, in ms, the slower of before "
+            "and after; the share of CPU time the hypervisor stole, /proc/stat): " + "; ".join(
+                f"{part} {m['pace_ms']:g} ms" + (f", {m['stolen']:.0%} stolen" if "stolen" in m
+                                                 else "") for part, m in machine.items()))
     add("")
     add("Per-cycle deliberation latency, median / p99 in ms (ratio of p99 to multishot-aggregate)")
     add(f"{'agent':<28}" + "".join(f"{v:>22}" for v in VARIANTS))
@@ -781,32 +784,32 @@ def run(config: BenchConfig, with_prolog: bool = True,
         "machine": f"{platform.machine()}, {multiprocessing.cpu_count()} cores, "
                    f"Python {platform.python_version()}, clingo {clingo.__version__}",
         "config": asdict(config)}
-    #: per part of the bench, the share of the machine's CPU time the hypervisor took
-    stolen: dict[str, float] = {}
+    #: per part of the bench, what the machine was (common.watched)
+    machine: dict[str, dict[str, float]] = {}
     say("agents ...")
     prolog = PrologProcess(timeout=config.prolog_budget_s) if with_prolog else None
     try:
-        with stolen_share(stolen, "agents"):
+        with watched(machine, "agents"):
             results["agents"] = bench_agents(config, prolog, say, quiet)
     finally:
         if prolog is not None:
             prolog.close()
     results["team_per_frame"] = team_per_frame(results["agents"])
-    with stolen_share(stolen, "ssl_agents"):
+    with watched(machine, "ssl_agents"):
         results["ssl_agents"] = bench_ssl_agents(config, say)
     say("scaling ...")
-    with stolen_share(stolen, "scaling"):
+    with watched(machine, "scaling"):
         results["scaling"] = bench_scaling(config, with_prolog, say, quiet)
     say("stability ...")
-    with stolen_share(stolen, "stability"):
+    with watched(machine, "stability"):
         results["stability"] = stability_run(config.stability_cycles)
     say("speed ...")
-    with stolen_share(stolen, "speed"):
+    with watched(machine, "speed"):
         results["speed"] = bench_speed(config)
     say("tournament ...")
-    with stolen_share(stolen, "tournament"):
+    with watched(machine, "tournament"):
         results["tournament"] = bench_tournament(config)
-    results["stolen"] = stolen
+    results["machine_by_part"] = machine
     results["goals"] = goals(results)
     results["seconds"] = round(time.perf_counter() - start, 1)
     return results
