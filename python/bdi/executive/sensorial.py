@@ -223,14 +223,13 @@ class TeamView:
     def percept(self, me: int, ours: int, theirs: int) -> list[clingo.Symbol]:
         """The sensed atoms of the agent with shirt number ``me`` (asp/executive/sensorial.lp)."""
         frame = self._percept_frame()
-        atoms = list(frame.unnamed)
         symbols = self._named_symbols.setdefault(me, {})
-        for number in frame.named:
-            symbol = symbols.get(number)
-            if symbol is None:
-                predicate, key, before, after = self._named_atoms[number]
-                symbol = symbols[number] = atom(predicate, *before, self.name(key, me), *after)
-            atoms.append(symbol)
+        named = frame.named
+        if not all(map(symbols.__contains__, named)):  # mostly all named for me before
+            for number in named:
+                if number not in symbols:
+                    self._named_atom(me, number)
+        atoms = [*frame.unnamed, *map(symbols.__getitem__, named)]
         # the straight ways from me
         mine = (self.team, me)
         start = frame.points.get(mine)
@@ -249,6 +248,12 @@ class TeamView:
         if self.game_state is not None:
             atoms.append(atom("gameState", self.game_state))
         return atoms
+
+    def _named_atom(self, me: int, number: int) -> None:
+        """Make the atom numbered ``number`` this team perceives, naming its robot as ``me``
+        sees it (once per agent)."""
+        predicate, key, before, after = self._named_atoms[number]
+        self._named_symbols[me][number] = atom(predicate, *before, self.name(key, me), *after)
 
     def _percept_frame(self) -> PerceptFrame:
         """What every agent of the team perceives alike this frame, made by the first agent

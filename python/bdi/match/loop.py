@@ -45,6 +45,10 @@ from .summary import AgentSummary, MatchResult
 from .teams import relative, team_roles
 from .trace import StepRecords, source_hashes
 
+#: what one deliberation adds to an agent's counters: its justified desires, and the plan
+#: selected with its desire (None: nothing selected)
+Counted = tuple[tuple[str, ...], tuple[str, str] | None]
+
 
 @dataclass
 class MatchOptions:
@@ -188,12 +192,11 @@ class Match:
                 self.stalls[agent.name] = fault = StallFault(share, rng)
                 fault.install(agent)
         self.events: list[Event] = list(self.sim.start_events)
-        self.justified = {a.name: Counter[str]() for a in self.agents}
-        self.selected = {a.name: Counter[str]() for a in self.agents}
-        self.intended = {a.name: Counter[str]() for a in self.agents}
-        #: per agent, the last deliberation counted and what it adds to the counters
-        self._counted: dict[str, tuple[Deliberation, tuple[str, ...], tuple[str, str] | None]] \
-            = {}
+        #: per agent, the last deliberation counted and what it adds to the counters (its
+        #: justified desires, and the plan selected with its desire)
+        self._counted: dict[str, tuple[Deliberation, Counted]] = {}
+        #: per agent, how many cycles each of those added (the counters are made from it)
+        self._tally = {a.name: Counter[Counted]() for a in self.agents}
         #: what the trace and the recorder print of each symbol, remembered
         self.text = SymbolText()
         #: the trace's lines of each frame's steps, made only when ``keep_records``
@@ -270,14 +273,20 @@ class Match:
             if d.selected is not None:
                 rule = agent.agent.program.rule(d.selected.rule)
                 chosen = (d.selected.plan.name, rule.desire_name)
-            last = self._counted[agent.name] = (d, desires, chosen)
-        _, desires, chosen = last
-        justified = self.justified[agent.name]
-        for desire in desires:
-            justified[desire] += 1
-        if chosen is not None:
-            self.selected[agent.name][chosen[0]] += 1
-            self.intended[agent.name][chosen[1]] += 1
+            last = self._counted[agent.name] = (d, (desires, chosen))
+        self._tally[agent.name][last[1]] += 1
+
+    def counters(self, name: str) -> tuple[Counter[str], Counter[str], Counter[str]]:
+        """An agent's cycles so far in which each desire was justified, each plan selected
+        and each desire's intention selected (in the order they first came)."""
+        justified, selected, intended = Counter[str](), Counter[str](), Counter[str]()
+        for (desires, chosen), cycles in self._tally[name].items():
+            for desire in desires:
+                justified[desire] += cycles
+            if chosen is not None:
+                selected[chosen[0]] += cycles
+                intended[chosen[1]] += cycles
+        return justified, selected, intended
 
     # -- the whole match
     def run(self, outputs: MatchOutputs | None = None, progress: bool = False) -> MatchResult:
@@ -339,11 +348,11 @@ class Match:
             every = summarize(agent.counters.latencies_ms)
             solved = summarize(agent.counters.solve_latencies_ms)
             stats = agent.deliberator.stats
+            justified, selected, intended = self.counters(agent.name)
             summaries.append(AgentSummary(
                 agent.name, path.stem, agent.counters.cycles, stats.solved, stats.reused,
                 every.median_ms, every.p99_ms, solved.median_ms, solved.p99_ms,
-                self.justified[agent.name], self.selected[agent.name], counters,
-                self.intended[agent.name]))
+                justified, selected, counters, intended))
         counters = sim.counters()
         referee = sim.referee
         fouls = ({team: dict(kinds) for team, kinds in referee.fouls.items()}
