@@ -2,37 +2,60 @@
 
 Hashing a ``clingo.Symbol`` or comparing two is a call into libclingo (about half a
 microsecond). The sensorial sub-layer builds each percept atom once and reuses the object, so
-most look-ups can be made by the object's identity instead: :class:`SymbolMap` first tries the
-object itself (an identity hit costs a tenth of a hash), then the symbol's value. It keeps a
-reference to every object it remembers by identity, so an identity is never reused while it is
-remembered, and it stops remembering new objects past ``capacity`` (memory stays bounded when
-the caller builds new objects every time).
+most look-ups can be made by the object's identity instead: :class:`SymbolMap` and
+:class:`SymbolText` first try the object itself (an identity hit costs a tenth of a hash), then
+the symbol's value, and look a whole sequence up in one pass of C-level calls. Both keep a
+reference to every object they remember by identity (:class:`ByIdentity`), so an identity is
+never reused while it is remembered, and they stop remembering new objects past ``capacity``
+(memory stays bounded when the caller builds new objects every time).
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from typing import Generic, TypeVar
 
 import clingo
 
 V = TypeVar("V")
+R = TypeVar("R")
 
 
-class SymbolMap(Generic[V]):
-    """A fixed map from symbols to values, with a fast path for symbol objects seen before.
+class ByIdentity(Generic[V]):
+    """Values remembered by the ``id`` of the symbol object each was found for, the objects
+    kept alive (no other object can take a remembered id), at most ``capacity`` of them. The
+    owners below read ``_by_id`` on their per-symbol fast path themselves (a method call there
+    would cost more than the look-up)."""
 
-    An object found by value is remembered by its ``id`` with its value (and kept alive, so
-    that no other object can take that ``id`` while it is remembered): ``get_all`` then looks
-    a whole percept up by identity in one pass of C-level calls."""
-
-    def __init__(self, items: Iterable[tuple[clingo.Symbol, V]], capacity: int = 1 << 16,
-                 ) -> None:
-        self._by_value: dict[clingo.Symbol, V] = dict(items)
-        #: the value of every remembered object, by its id; and the objects, kept alive
+    def __init__(self, capacity: int) -> None:
         self._by_id: dict[int, V] = {}
         self._kept: list[clingo.Symbol] = []
         self.capacity = capacity
+
+    def _remember(self, symbol: clingo.Symbol, value: V) -> None:
+        if len(self._kept) < self.capacity:
+            self._kept.append(symbol)
+            self._by_id[id(symbol)] = value
+
+    def _all(self, symbols: Sequence[clingo.Symbol], slow: Callable[[clingo.Symbol], R],
+             ) -> list[V | R]:
+        """The value of each symbol: by identity in one C-level pass, then ``slow(symbol)``
+        for those not remembered (values are ints or strings, whose comparison with None
+        stays in C)."""
+        found: list[V | R | None] = list(map(self._by_id.get, map(id, symbols)))
+        if None in found:
+            found = [v if v is not None else slow(s) for s, v in zip(symbols, found, strict=True)]
+        return found  # type: ignore[return-value]  # no None is left
+
+
+class SymbolMap(ByIdentity[V]):
+    """A fixed map from symbols to values, with a fast path for symbol objects seen before
+    (an object found by value is remembered by identity with its value)."""
+
+    def __init__(self, items: Iterable[tuple[clingo.Symbol, V]], capacity: int = 1 << 16,
+                 ) -> None:
+        super().__init__(capacity)
+        self._by_value: dict[clingo.Symbol, V] = dict(items)
 
     def __len__(self) -> int:
         return len(self._by_value)
@@ -45,34 +68,26 @@ class SymbolMap(Generic[V]):
         if value is not None:
             return value
         value = self._by_value.get(symbol)
-        if value is not None and len(self._kept) < self.capacity:
-            self._kept.append(symbol)
-            self._by_id[id(symbol)] = value
+        if value is not None:
+            self._remember(symbol, value)
         return value
 
     def get_all(self, symbols: Sequence[clingo.Symbol]) -> list[V | None]:
         """``[get(s) for s in symbols]``, by identity where it can (the caller's percept atoms
         are mostly the objects of earlier cycles)."""
-        found = list(map(self._by_id.get, map(id, symbols)))
-        if None in found:
-            get = self.get
-            found = [v if v is not None else get(s) for s, v in zip(symbols, found, strict=True)]
-        return found
+        return self._all(symbols, self.get)
 
     def items(self) -> Iterable[tuple[clingo.Symbol, V]]:
         return self._by_value.items()
 
 
-class SymbolText:
+class SymbolText(ByIdentity[str]):
     """``str(symbol)``, remembered: traces and recordings print the same few hundred symbols
-    every cycle, and printing one is a call into libclingo. An object printed before is
-    remembered by its id (and kept alive, so that no other object takes that id)."""
+    every cycle, and printing one is a call into libclingo."""
 
     def __init__(self, capacity: int = 1 << 16) -> None:
-        self._by_id: dict[int, str] = {}
-        self._kept: list[clingo.Symbol] = []
+        super().__init__(capacity)
         self._by_value: dict[clingo.Symbol, str] = {}
-        self.capacity = capacity
 
     def __call__(self, symbol: clingo.Symbol) -> str:
         text = self._by_id.get(id(symbol))
@@ -83,16 +98,10 @@ class SymbolText:
             text = str(symbol)
             if len(self._by_value) < self.capacity:
                 self._by_value[symbol] = text
-        if len(self._kept) < self.capacity:
-            self._kept.append(symbol)
-            self._by_id[id(symbol)] = text
+        self._remember(symbol, text)
         return text
 
     def all(self, symbols: Sequence[clingo.Symbol]) -> tuple[str, ...]:
         """``tuple(map(self, symbols))``, in one pass by identity where it can (a model's
         beliefs and a percept's atoms are mostly objects printed before)."""
-        found = tuple(map(self._by_id.get, map(id, symbols)))
-        if None in found:
-            found = tuple(t if t is not None else self(s)
-                          for s, t in zip(symbols, found, strict=True))
-        return found  # type: ignore[return-value]
+        return tuple(self._all(symbols, self))

@@ -16,7 +16,7 @@ import gzip
 import io
 import json
 import zlib
-from collections.abc import Callable, Iterable, Iterator, Sequence
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any, BinaryIO
 
@@ -78,11 +78,8 @@ class StepRecords:
     robot perceives what it perceived (the same interned atoms) and its model is the last
     one's (the same Deliberation, or one that shares its steps: Deliberation.same_steps)."""
 
-    def __init__(self, text: Text = str) -> None:
-        self.text = text
-        #: a percept's atoms printed: in one pass where the printer remembers objects
-        self._print_all: Callable[[Sequence[clingo.Symbol]], Iterable[str]] = (
-            text.all if isinstance(text, SymbolText) else lambda atoms: map(text, atoms))
+    def __init__(self, text: SymbolText | None = None) -> None:
+        self.text = text if text is not None else SymbolText()
         self._percepts: dict[str, tuple[tuple[clingo.Symbol, ...], list[str]]] = {}
         self._deliberations: dict[str, tuple[Deliberation, dict[str, Any]]] = {}
 
@@ -90,7 +87,7 @@ class StepRecords:
         last = self._percepts.get(agent)
         if last is not None and last[0] == percept:
             return last[1]
-        printed = sorted(self._print_all(percept))
+        printed = sorted(self.text.all(percept))
         self._percepts[agent] = (percept, printed)
         return printed
 
