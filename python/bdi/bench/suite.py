@@ -357,12 +357,11 @@ def scaling_point(rules: int, cycles: int, prolog_budget: float, with_prolog: bo
             running = deliberator.cycle(percept, running).running
         del space
         engine = Deliberator(agent)
-        for i in range(WARMUP):
-            engine.deliberate(*replay[i])
+        steps = {"engine": lambda i: engine.deliberate(*replay[i])}
+        warm_up(steps, WARMUP)
         spent: list[float] = []
 
         def engine_turn(lo: int, hi: int) -> None:
-            steps = {"engine": lambda i: engine.deliberate(*replay[i])}
             spent.extend(interleaved_times(steps, range(lo, hi))["engine"])
 
         point: dict[str, Any] = {
