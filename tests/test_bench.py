@@ -72,6 +72,12 @@ def test_a_tiny_benchmark_run(tmp_path: Path) -> None:
     # what the machine was during each part is in the results and under the table's title
     parts = {"agents", "ssl_agents", "scaling", "stability", "speed", "tournament"}
     assert set(results["machine_by_part"]) == parts and "The machine by part" in text
+    # probed between agents and rounds too, not only at each part's start and end
+    probes = {part: m["probes"] for part, m in results["machine_by_part"].items()}
+    assert probes["agents"] == 2 + len(agents) and probes["speed"] == 2 + 2, probes
+    assert all(m["fastest_pace_ms"] <= m["pace_ms"] for m in results["machine_by_part"].values())
+    # every goal names the parts of the bench its figures come from
+    assert all(goal["parts"] and set(goal["parts"]) <= parts for goal in results["goals"])
     assert "its floor, an executive layer that costs nothing" in text
     json.dumps(results)  # what make bench writes
 
@@ -161,3 +167,47 @@ def test_what_the_machine_was_while_a_part_ran(
         if after is not None:
             stat.write_text(after)
     assert seen["part"].get("stolen") == expected and seen["part"]["pace_ms"] > 0
+    assert seen["part"]["probes"] == 2  # at the start and at the end
+
+
+#: the machine of the run of 2026-12-22, 01:27 UTC: slowed for the first three parts
+MACHINE = {"agents": {"pace_ms": 77.2, "stolen": 0.02}, "ssl_agents": {"pace_ms": 82.7},
+           "scaling": {"pace_ms": 80.2}, "stability": {"pace_ms": 33.2},
+           "speed": {"pace_ms": 32.4}, "tournament": {"pace_ms": 30.8}}
+
+
+@pytest.mark.parametrize(("machine", "parts", "expected"), [
+    (MACHINE, ["agents", "ssl_agents"], ("ssl_agents", 2.69)),  # the slower of the two
+    (MACHINE, ["scaling"], ("scaling", 2.6)),
+    (MACHINE, ["speed"], None),  # 1.05x the fastest: within SLOWED
+    (MACHINE, ["stability"], None),
+    ({"agents": {"pace_ms": 70.0}, "speed": {"pace_ms": 70.0}}, ["agents"], None),  # even
+    ({}, ["agents"], None),  # a run without the machine's figures
+    ({"speed": {"pace_ms": 30.0}}, ["agents"], None),  # a part the run did not watch
+    # slowed inside one part: its probes between agents saw it, its start and end did not
+    ({"agents": {"pace_ms": 77.0, "fastest_pace_ms": 30.8},
+      "speed": {"pace_ms": 33.0, "fastest_pace_ms": 32.0}}, ["agents"], ("agents", 2.5)),
+])
+def test_a_goal_measured_on_a_slowed_machine_says_so(
+        machine: dict[str, dict[str, float]], parts: list[str],
+        expected: tuple[str, float] | None) -> None:
+    from bdi.bench.suite import slowed_during, verdict_line
+
+    slowed = slowed_during(machine, parts)
+    if expected is None:
+        assert slowed is None
+        return
+    assert slowed is not None and (slowed["part"], slowed["factor"]) == expected
+    assert slowed["fastest_pace_ms"] == 30.8
+    line = verdict_line({"goal": "a goal", "value": "2.0x", "met": False, "slowed": slowed})
+    assert line == (f"  [missed] a goal: 2.0x (on a slowed machine: during {expected[0]} its "
+                    f"loop took up to {slowed['pace_ms']:g} ms, {expected[1]:g}x the run's fastest "
+                    "30.8)")
+
+
+def test_a_goal_of_no_part_of_the_bench_is_an_error() -> None:
+    from bdi.bench.suite import goal_parts
+
+    assert goal_parts("a 6-against-6 ssl-b match at least 5x real time") == ["speed"]
+    with pytest.raises(ValueError, match="GOAL_PARTS"):
+        goal_parts("a goal nobody measures")

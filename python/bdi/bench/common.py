@@ -106,17 +106,35 @@ def pace_ms(runs: int = 3) -> float:
     return round(best * 1000.0, 1)
 
 
+class Watch:
+    """The paces (``pace_ms``) of the machine taken during one part of the bench: at its start,
+    at its end, and wherever the part calls ``probe`` (between its agents, its sizes, its
+    rounds), so that a host that slowed for a few minutes inside a long part is seen."""
+
+    def __init__(self) -> None:
+        self.paces: list[float] = []
+
+    def probe(self) -> None:
+        self.paces.append(pace_ms())
+
+
 @contextmanager
-def watched(into: dict[str, dict[str, float]], part: str) -> Iterator[None]:
-    """Record in ``into[part]`` what the machine was while the block ran: ``pace_ms`` before
-    and after it (the slower), and the share of its CPU time the hypervisor stole (where the
-    kernel says): a part of the bench that ran on a slowed machine says so."""
-    before, pace = cpu_times(), pace_ms()
+def watched(into: dict[str, dict[str, float]], part: str) -> Iterator[Watch]:
+    """Record in ``into[part]`` what the machine was while the block ran: the slowest and the
+    fastest of the paces taken (``Watch``: before and after it, and at each of its probes),
+    how many, and the share of its CPU time the hypervisor stole (where the kernel says): a
+    part of the bench that ran on a slowed machine says so."""
+    watch = Watch()
+    before = cpu_times()
+    watch.probe()
     try:
-        yield
+        yield watch
     finally:
         after = cpu_times()
-        seen: dict[str, float] = {"pace_ms": max(pace, pace_ms())}
+        watch.probe()
+        seen: dict[str, float] = {"pace_ms": max(watch.paces),
+                                  "fastest_pace_ms": min(watch.paces),
+                                  "probes": len(watch.paces)}
         if before is not None and after is not None and after[0] > before[0]:
             seen["stolen"] = round((after[1] - before[1]) / (after[0] - before[0]), 3)
         into[part] = seen

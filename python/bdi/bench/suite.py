@@ -173,7 +173,8 @@ def _engine_and_floor(agent: CompiledAgent, cycles: Cycles, config: BenchConfig,
     return {name: _figure(figure) for name, figure in lat.items()}
 
 
-def bench_ssl_agents(config: BenchConfig, say: Callable[[str], None]) -> dict[str, Any]:
+def bench_ssl_agents(config: BenchConfig, say: Callable[[str], None],
+                     between: Callable[[], None] = lambda: None) -> dict[str, Any]:
     """The second league's twelve agents (the paper team and the baseline, six a side) on
     the percepts of a seeded ssl-b match at 60 fps: each through the engine and clingo's bare
     cycle, run in turn, and the twelve summed against a 60 Hz frame."""
@@ -182,6 +183,7 @@ def bench_ssl_agents(config: BenchConfig, say: Callable[[str], None]) -> dict[st
     for path, (agent, cycles) in league_cycles(config.match_seed, seconds, "ssl-b", 6).items():
         agents[f"{path.parent.parent.name}/{path.stem}"] = _engine_and_floor(agent, cycles,
                                                                              config)
+        between()
     say("  ssl-b agents: done")
     median = sum(a["multishot-aggregate"]["median_ms"] for a in agents.values())
     p99 = sum(a["multishot-aggregate"]["p99_ms"] for a in agents.values())
@@ -261,7 +263,9 @@ def ratios(row: dict[str, Any], base: str) -> dict[str, dict[str, float]]:
 
 
 def bench_agents(config: BenchConfig, prolog: PrologProcess | None,
-                 say: Callable[[str], None], quiet: bool = True) -> dict[str, Any]:
+                 say: Callable[[str], None], quiet: bool = True,
+                 between: Callable[[], None] = lambda: None) -> dict[str, Any]:
+    """``between``: called after each agent (the machine's probe, common.Watch)."""
     results: dict[str, Any] = {}
     paper = compile_agent([str((paths.EXAMPLES_DIR / "paper.lp").relative_to(paths.ROOT))])
     agents: list[tuple[str, CompiledAgent, Cycles, str]] = [
@@ -276,6 +280,7 @@ def bench_agents(config: BenchConfig, prolog: PrologProcess | None,
         results[name] = {"percepts": source, "variants": row,
                          "ratio_to_multishot": ratios(row, "multishot-aggregate")}
         say(f"  {name}: done")
+        between()
     return results
 
 
@@ -384,7 +389,8 @@ def scaling_point(rules: int, cycles: int, prolog_budget: float, with_prolog: bo
 
 
 def bench_scaling(config: BenchConfig, with_prolog: bool,
-                  say: Callable[[str], None], quiet: bool = True) -> list[dict[str, Any]]:
+                  say: Callable[[str], None], quiet: bool = True,
+                  between: Callable[[], None] = lambda: None) -> list[dict[str, Any]]:
     points = []
     context = multiprocessing.get_context("spawn")
     for size in over(config.sizes, "scaling", quiet=quiet):
@@ -394,6 +400,7 @@ def bench_scaling(config: BenchConfig, with_prolog: bool,
         point["size"] = size
         points.append(point)
         say(f"  {size} rules: done")
+        between()
     return points
 
 
@@ -465,13 +472,17 @@ def speed_round(config: BenchConfig) -> dict[str, float]:
     return speed
 
 
-def bench_speed(config: BenchConfig) -> dict[str, Any]:
+def bench_speed(config: BenchConfig, between: Callable[[], None] = lambda: None,
+                ) -> dict[str, Any]:
     """The speeds, each the fastest of ``config.speed_rounds`` runs, the rounds one after the
     other (so that every speed is measured in every mood of the machine during the bench, and
     a run slowed by the machine does not decide a goal; noise only ever slows a run), with
     every run kept; the match's ratios to the world alone are those of the fastest runs; and
     the time to the kick-off."""
-    rounds = [speed_round(config) for _ in range(max(1, config.speed_rounds))]
+    rounds = []
+    for _ in range(max(1, config.speed_rounds)):
+        rounds.append(speed_round(config))
+        between()
     digits = {"world_standing": 1, "world_driving": 1}  # the world's speeds are in hundreds
     speed: dict[str, Any] = {key: round(max(r[key] for r in rounds), digits.get(key, 2))
                              for key in SPEEDS}
@@ -560,9 +571,10 @@ def table(results: dict[str, Any]) -> str:
     add(f"bdi bench, {results['date']}, {results['machine']}")
     machine = results.get("machine_by_part")
     if machine:
-        add(f"The machine by part (a loop of {PACE_STEPS:,} additions, in ms, the slower of before "
-            "and after; the share of CPU time the hypervisor stole, /proc/stat): " + "; ".join(
-                f"{part} {m['pace_ms']:g} ms" + (f", {m['stolen']:.0%} stolen" if "stolen" in m
+        add(f"The machine by part (a loop of {PACE_STEPS:,} additions, in ms, the fastest and the "
+            "slowest of its probes, taken at the part's start and end and between its agents, "
+            "sizes or rounds; the share of CPU time the hypervisor stole, /proc/stat): "
+            + "; ".join(f"{part} {_paces(m)}" + (f", {m['stolen']:.0%} stolen" if "stolen" in m
                                                  else "") for part, m in machine.items()))
     add("")
     add("Per-cycle deliberation latency, median / p99 in ms (ratio of p99 to multishot-aggregate)")
@@ -649,9 +661,15 @@ def table(results: dict[str, Any]) -> str:
     add("")
     add("Goals")
     for goal in results["goals"]:
-        add(f"  [{'met' if goal['met'] else 'missed'}] {goal['goal']}: {goal['value']}")
+        add(verdict_line(goal))
     add(f"\n(bench took {results['seconds']:.0f} s)")
     return "\n".join(out)
+
+
+def _paces(machine: dict[str, float]) -> str:
+    """A part's paces: the fastest to the slowest probe, in ms."""
+    fastest, slowest = machine.get("fastest_pace_ms", machine["pace_ms"]), machine["pace_ms"]
+    return f"{slowest:g} ms" if fastest == slowest else f"{fastest:g}-{slowest:g} ms"
 
 
 def _prolog_cell(pro: dict[str, Any] | str | None) -> str:
@@ -693,6 +711,76 @@ def _worst_over(results: dict[str, Any], floor: str) -> float:
 
 
 def goals(results: dict[str, Any]) -> list[dict[str, Any]]:
+    """Every goal's verdict, with the parts of the bench its figures come from (``parts``)
+    and, when the machine was slowed during one of them, by how much (``slowed``)."""
+    found = _goal_figures(results)
+    machine = results.get("machine_by_part", {})
+    for goal in found:
+        goal["parts"] = goal_parts(goal["goal"])
+        slowed = slowed_during(machine, goal["parts"])
+        if slowed is not None:
+            goal["slowed"] = slowed
+    return found
+
+
+#: the bench's parts each goal's figures come from, by the goal's first words
+GOAL_PARTS: tuple[tuple[str, tuple[str, ...]], ...] = (
+    ("multishot p99 within 3x", ("agents",)),
+    ("multishot p99 at most", ("scaling",)),
+    ("the engine's cycle", ("agents", "ssl_agents")),
+    ("multishot at least 10x", ("agents",)),
+    ("a 4-robot team", ("agents",)),
+    ("8 agents", ("agents",)),
+    ("memory after", ("stability",)),
+    ("a 4-against-4 match", ("speed",)),
+    ("a 6-against-6", ("speed",)),
+    ("bdi match --out", ("speed",)),
+)
+
+#: a part whose loop took this many times the run's fastest was measured on a slowed machine
+SLOWED = 1.25
+
+
+def slowed_during(machine: dict[str, dict[str, float]], parts: Sequence[str],
+                  ) -> dict[str, Any] | None:
+    """How much slower than at its fastest in this run the machine was at the slowest probe of
+    ``parts`` (the loop ``common.pace_ms`` times; the fastest is the fastest probe of any
+    part), when that is more than ``SLOWED`` times: the goal's figures then say as much about
+    the host as about the code. None otherwise, and when the run has no such figures."""
+    paces = {part: m["pace_ms"] for part, m in machine.items() if m.get("pace_ms", 0) > 0}
+    mine = [(paces[part], part) for part in parts if part in paces]
+    if not mine:
+        return None
+    pace, part = max(mine)
+    fastest = min(machine[p].get("fastest_pace_ms", slowest) for p, slowest in paces.items())
+    factor = pace / fastest
+    if factor <= SLOWED:
+        return None
+    return {"part": part, "factor": round(factor, 2), "pace_ms": pace,
+            "fastest_pace_ms": fastest}
+
+
+def verdict_line(goal: dict[str, Any]) -> str:
+    """A goal as the table prints it, with the machine's slowing when there was one."""
+    line = f"  [{'met' if goal['met'] else 'missed'}] {goal['goal']}: {goal['value']}"
+    slowed = goal.get("slowed")
+    if slowed is not None:
+        line += (f" (on a slowed machine: during {slowed['part']} its loop took up to "
+                 f"{slowed['pace_ms']:g} ms, {slowed['factor']:g}x the run's fastest "
+                 f"{slowed['fastest_pace_ms']:g})")
+    return line
+
+
+def goal_parts(goal: str) -> list[str]:
+    """The parts of the bench a goal's figures come from (``GOAL_PARTS``)."""
+    for prefix, parts in GOAL_PARTS:
+        if goal.startswith(prefix):
+            return list(parts)
+    raise ValueError(f"a goal of no part of the bench: {goal!r} (add it to GOAL_PARTS)")
+
+
+def _goal_figures(results: dict[str, Any]) -> list[dict[str, Any]]:
+    """Every goal: what it asks, its figure in this run, and whether the figure meets it."""
     found = []
     teams = {k: v for k, v in results["agents"].items() if not k.startswith("examples/")}
     if all("prolog-inside" in v["variants"] for v in teams.values()):
@@ -788,23 +876,23 @@ def run(config: BenchConfig, with_prolog: bool = True,
     say("agents ...")
     prolog = PrologProcess(timeout=config.prolog_budget_s) if with_prolog else None
     try:
-        with watched(machine, "agents"):
-            results["agents"] = bench_agents(config, prolog, say, quiet)
+        with watched(machine, "agents") as watch:
+            results["agents"] = bench_agents(config, prolog, say, quiet, watch.probe)
     finally:
         if prolog is not None:
             prolog.close()
     results["team_per_frame"] = team_per_frame(results["agents"])
-    with watched(machine, "ssl_agents"):
-        results["ssl_agents"] = bench_ssl_agents(config, say)
+    with watched(machine, "ssl_agents") as watch:
+        results["ssl_agents"] = bench_ssl_agents(config, say, watch.probe)
     say("scaling ...")
-    with watched(machine, "scaling"):
-        results["scaling"] = bench_scaling(config, with_prolog, say, quiet)
+    with watched(machine, "scaling") as watch:
+        results["scaling"] = bench_scaling(config, with_prolog, say, quiet, watch.probe)
     say("stability ...")
     with watched(machine, "stability"):
         results["stability"] = stability_run(config.stability_cycles)
     say("speed ...")
-    with watched(machine, "speed"):
-        results["speed"] = bench_speed(config)
+    with watched(machine, "speed") as watch:
+        results["speed"] = bench_speed(config, watch.probe)
     say("tournament ...")
     with watched(machine, "tournament"):
         results["tournament"] = bench_tournament(config)
