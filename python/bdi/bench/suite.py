@@ -174,7 +174,7 @@ def _engine_and_floor(agent: CompiledAgent, cycles: Cycles, config: BenchConfig,
 
 
 def bench_ssl_agents(config: BenchConfig, say: Callable[[str], None],
-                     between: Callable[[], None] = lambda: None) -> dict[str, Any]:
+                     after_each: Callable[[], None] = lambda: None) -> dict[str, Any]:
     """The second league's twelve agents (the paper team and the baseline, six a side) on
     the percepts of a seeded ssl-b match at 60 fps: each through the engine and clingo's bare
     cycle, run in turn, and the twelve summed against a 60 Hz frame."""
@@ -183,7 +183,7 @@ def bench_ssl_agents(config: BenchConfig, say: Callable[[str], None],
     for path, (agent, cycles) in league_cycles(config.match_seed, seconds, "ssl-b", 6).items():
         agents[f"{path.parent.parent.name}/{path.stem}"] = _engine_and_floor(agent, cycles,
                                                                              config)
-        between()
+        after_each()
     say("  ssl-b agents: done")
     median = sum(a["multishot-aggregate"]["median_ms"] for a in agents.values())
     p99 = sum(a["multishot-aggregate"]["p99_ms"] for a in agents.values())
@@ -264,8 +264,8 @@ def ratios(row: dict[str, Any], base: str) -> dict[str, dict[str, float]]:
 
 def bench_agents(config: BenchConfig, prolog: PrologProcess | None,
                  say: Callable[[str], None], quiet: bool = True,
-                 between: Callable[[], None] = lambda: None) -> dict[str, Any]:
-    """``between``: called after each agent (the machine's probe, common.Watch)."""
+                 after_each: Callable[[], None] = lambda: None) -> dict[str, Any]:
+    """``after_each``: called after each agent (the machine's probe, common.Watch)."""
     results: dict[str, Any] = {}
     paper = compile_agent([str((paths.EXAMPLES_DIR / "paper.lp").relative_to(paths.ROOT))])
     agents: list[tuple[str, CompiledAgent, Cycles, str]] = [
@@ -280,7 +280,7 @@ def bench_agents(config: BenchConfig, prolog: PrologProcess | None,
         results[name] = {"percepts": source, "variants": row,
                          "ratio_to_multishot": ratios(row, "multishot-aggregate")}
         say(f"  {name}: done")
-        between()
+        after_each()
     return results
 
 
@@ -390,7 +390,7 @@ def scaling_point(rules: int, cycles: int, prolog_budget: float, with_prolog: bo
 
 def bench_scaling(config: BenchConfig, with_prolog: bool,
                   say: Callable[[str], None], quiet: bool = True,
-                  between: Callable[[], None] = lambda: None) -> list[dict[str, Any]]:
+                  after_each: Callable[[], None] = lambda: None) -> list[dict[str, Any]]:
     points = []
     context = multiprocessing.get_context("spawn")
     for size in over(config.sizes, "scaling", quiet=quiet):
@@ -400,7 +400,7 @@ def bench_scaling(config: BenchConfig, with_prolog: bool,
         point["size"] = size
         points.append(point)
         say(f"  {size} rules: done")
-        between()
+        after_each()
     return points
 
 
@@ -472,7 +472,7 @@ def speed_round(config: BenchConfig) -> dict[str, float]:
     return speed
 
 
-def bench_speed(config: BenchConfig, between: Callable[[], None] = lambda: None,
+def bench_speed(config: BenchConfig, after_each: Callable[[], None] = lambda: None,
                 ) -> dict[str, Any]:
     """The speeds, each the fastest of ``config.speed_rounds`` runs, the rounds one after the
     other (so that every speed is measured in every mood of the machine during the bench, and
@@ -482,7 +482,7 @@ def bench_speed(config: BenchConfig, between: Callable[[], None] = lambda: None,
     rounds = []
     for _ in range(max(1, config.speed_rounds)):
         rounds.append(speed_round(config))
-        between()
+        after_each()
     digits = {"world_standing": 1, "world_driving": 1}  # the world's speeds are in hundreds
     speed: dict[str, Any] = {key: round(max(r[key] for r in rounds), digits.get(key, 2))
                              for key in SPEEDS}
