@@ -32,7 +32,11 @@ seeded sequence of (percept, running plan) cycles:
 * **tournament**: matches a minute on Ray with 1 and 2 workers (the Ray instance's start timed
   apart), and with 0 (one after the other in this process).
 
-Ratios are computed pair by pair from figures of the same run.
+Ratios are computed pair by pair from figures of the same run. What the machine was during
+each part (a loop of a million additions timed at the part's start and end and after each of
+its agents, sizes or rounds, and the CPU time the hypervisor stole) is printed under the
+table's title, and a goal whose figures come from a part where that loop took more than 1.25
+times the run's fastest says so in its line.
 """
 
 from __future__ import annotations
