@@ -76,19 +76,15 @@ def drive_to(me: Seen, target: Vec2d, speed: float = CRUISE, tolerance: float = 
     dist = delta.length
     if dist < tolerance:
         return STOP, True
-    error = wrap_angle(delta.angle - me.theta)
+    bearing = delta.angle
+    error = wrap_angle(bearing - me.theta)
     if abs(error) > 1.0:
-        return turn_toward(me, delta.angle), False
+        return turn_toward(me, bearing), False
     v = min(speed, 0.15 + 1.2 * dist) * max(0.3, math.cos(error))
     curvature = 2 * math.sin(error) / dist  # pure pursuit toward the target
     if abs(curvature) < 0.2:
         return _quantised(forward(v)), False
     return _quantised(arc(v, 1 / curvature)), False
-
-
-def behind(ball: Vec2d, aim: Vec2d, distance: float) -> Vec2d:
-    """The point ``distance`` behind the ball, on the line from ``aim`` through the ball."""
-    return ball - unit(aim - ball) * distance
 
 
 @dataclass(frozen=True)
@@ -156,27 +152,28 @@ def push_toward(me: Seen, ball: Vec2d, aim: Vec2d, speed: float, bounds: Bounds,
     along_wall = wall_push(ball, aim, bounds)
     if along_wall is not None:
         aim = along_wall.aim
-    u = unit(aim - ball)
+    u = unit(aim - ball)  # from the ball toward the aim: the spot is behind it, at -u
     rel = me.point - ball
     along, lateral = rel.dot(u), u.cross(rel)
     if along_wall is None or along_wall.hug is None:
-        ideal = behind(ball, aim, BALL_OFFSET + 0.05)
+        ideal = ball - u * (BALL_OFFSET + 0.05)
         spot = bounds.clamp(ideal)
         through = spot + u * 0.4
         slack = 0.06 + (ideal - spot).length  # off a wall's corner, push off-centre
     else:
-        spot = bounds.clamp(behind(ball, aim, TURN_CLEAR))
+        spot = bounds.clamp(ball - u * TURN_CLEAR)
         through = along_wall.hug(ball + u * 0.4)
         slack = abs(u.cross(spot - ball)) + 0.04
     if along < -0.05:
-        aligned = abs(wrap_angle(u.angle - me.theta)) < 0.5
+        heading = u.angle
+        aligned = abs(wrap_angle(heading - me.theta)) < 0.5
         if aligned and abs(lateral) < slack:
             action, _ = drive_to(me, through, speed, tolerance=0.0)
             return action, True
-        if (spot - me.point).length < 0.05:
-            return turn_toward(me, u.angle), False
-        near = (spot - me.point).length < 0.25
-        action, _ = drive_to(me, spot, CAREFUL if near else CRUISE, tolerance=0.0)
+        to_spot = (spot - me.point).length
+        if to_spot < 0.05:
+            return turn_toward(me, heading), False
+        action, _ = drive_to(me, spot, CAREFUL if to_spot < 0.25 else CRUISE, tolerance=0.0)
         return action, False
     # not behind the ball: go round it, never through it (that would push it back)
     normal = Vec2d(-u.y, u.x)
