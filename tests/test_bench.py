@@ -74,7 +74,8 @@ def test_a_tiny_benchmark_run(tmp_path: Path) -> None:
     assert set(results["machine_by_part"]) == parts and "The machine by part" in text
     # probed between agents and rounds too, not only at each part's start and end
     probes = {part: m["probes"] for part, m in results["machine_by_part"].items()}
-    assert probes["agents"] == 2 + len(agents) and probes["speed"] == 2 + 2, probes
+    # (at the start and end, and between two agents or rounds)
+    assert probes["agents"] == 2 + len(agents) - 1 and probes["speed"] == 2 + 1, probes
     assert all(m["fastest_pace_ms"] <= m["pace_ms"] for m in results["machine_by_part"].values())
     # every goal names the parts of the bench its figures come from
     assert all(goal["parts"] and set(goal["parts"]) <= parts for goal in results["goals"])

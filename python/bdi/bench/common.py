@@ -7,6 +7,7 @@ import time
 from collections.abc import Callable, Iterable, Iterator, Mapping
 from contextlib import contextmanager
 from pathlib import Path
+from typing import TypeVar
 
 from ..latency import Latency, summarize
 from ..tools.generate import GeneratorConfig, generate_agent
@@ -106,10 +107,23 @@ def pace_ms(runs: int = 3) -> float:
     return round(best * 1000.0, 1)
 
 
+T = TypeVar("T")
+
+
+def probed(items: Iterable[T], probe: Callable[[], None]) -> Iterator[T]:
+    """The items, with ``probe()`` called between each two (not before the first nor after the
+    last: ``watched`` probes a part's start and end itself)."""
+    for i, item in enumerate(items):
+        if i:
+            probe()
+        yield item
+
+
 class Watch:
     """The paces (``pace_ms``) of the machine taken during one part of the bench: at its start,
     at its end, and wherever the part calls ``probe`` (between its agents, its sizes, its
-    rounds), so that a host that slowed for a few minutes inside a long part is seen."""
+    rounds: ``probed``), so that a host that slowed for a few minutes inside a long part is
+    seen."""
 
     def __init__(self) -> None:
         self.paces: list[float] = []

@@ -33,7 +33,7 @@ seeded sequence of (percept, running plan) cycles:
   apart), and with 0 (one after the other in this process).
 
 Ratios are computed pair by pair from figures of the same run. What the machine was during
-each part (a loop of a million additions timed at the part's start and end and after each of
+each part (a loop of a million additions timed at the part's start and end and between
 its agents, sizes or rounds, and the CPU time the hypervisor stole) is printed under the
 table's title, and a goal whose figures come from a part where that loop took more than 1.25
 times the run's fastest says so in its line.
@@ -73,6 +73,7 @@ from .common import (
     interleaved,
     interleaved_times,
     latency,
+    probed,
     synthetic_agent,
     warm_up,
     watched,
@@ -178,16 +179,16 @@ def _engine_and_floor(agent: CompiledAgent, cycles: Cycles, config: BenchConfig,
 
 
 def bench_ssl_agents(config: BenchConfig, say: Callable[[str], None],
-                     after_each: Callable[[], None] = lambda: None) -> dict[str, Any]:
+                     between: Callable[[], None] = lambda: None) -> dict[str, Any]:
     """The second league's twelve agents (the paper team and the baseline, six a side) on
     the percepts of a seeded ssl-b match at 60 fps: each through the engine and clingo's bare
     cycle, run in turn, and the twelve summed against a 60 Hz frame."""
     seconds = max(2.0, (config.warmup + config.cycles) / 60.0)
     agents: dict[str, Any] = {}
-    for path, (agent, cycles) in league_cycles(config.match_seed, seconds, "ssl-b", 6).items():
+    for path, (agent, cycles) in probed(
+            league_cycles(config.match_seed, seconds, "ssl-b", 6).items(), between):
         agents[f"{path.parent.parent.name}/{path.stem}"] = _engine_and_floor(agent, cycles,
                                                                              config)
-        after_each()
     say("  ssl-b agents: done")
     median = sum(a["multishot-aggregate"]["median_ms"] for a in agents.values())
     p99 = sum(a["multishot-aggregate"]["p99_ms"] for a in agents.values())
@@ -268,8 +269,8 @@ def ratios(row: dict[str, Any], base: str) -> dict[str, dict[str, float]]:
 
 def bench_agents(config: BenchConfig, prolog: PrologProcess | None,
                  say: Callable[[str], None], quiet: bool = True,
-                 after_each: Callable[[], None] = lambda: None) -> dict[str, Any]:
-    """``after_each``: called after each agent (the machine's probe, common.Watch)."""
+                 between: Callable[[], None] = lambda: None) -> dict[str, Any]:
+    """``between``: called between two agents (the machine's probe, common.Watch)."""
     results: dict[str, Any] = {}
     paper = compile_agent([str((paths.EXAMPLES_DIR / "paper.lp").relative_to(paths.ROOT))])
     agents: list[tuple[str, CompiledAgent, Cycles, str]] = [
@@ -279,12 +280,11 @@ def bench_agents(config: BenchConfig, prolog: PrologProcess | None,
         name = f"{path.parent.parent.name}/{path.stem}"
         rel = str(path.relative_to(paths.ROOT))
         agents.append((name, compile_agent([rel]), cycles, "percepts of a seeded match"))
-    for name, agent, cycles, source in over(agents, "agents", quiet=quiet):
+    for name, agent, cycles, source in probed(over(agents, "agents", quiet=quiet), between):
         row = measure_variants(agent, cycles, config, prolog)
         results[name] = {"percepts": source, "variants": row,
                          "ratio_to_multishot": ratios(row, "multishot-aggregate")}
         say(f"  {name}: done")
-        after_each()
     return results
 
 
@@ -394,17 +394,16 @@ def scaling_point(rules: int, cycles: int, prolog_budget: float, with_prolog: bo
 
 def bench_scaling(config: BenchConfig, with_prolog: bool,
                   say: Callable[[str], None], quiet: bool = True,
-                  after_each: Callable[[], None] = lambda: None) -> list[dict[str, Any]]:
+                  between: Callable[[], None] = lambda: None) -> list[dict[str, Any]]:
     points = []
     context = multiprocessing.get_context("spawn")
-    for size in over(config.sizes, "scaling", quiet=quiet):
+    for size in probed(over(config.sizes, "scaling", quiet=quiet), between):
         with ProcessPoolExecutor(1, mp_context=context) as pool:
             point = pool.submit(scaling_point, size, config.scaling_cycles,
                                 config.prolog_budget_s, with_prolog, config.blocks).result()
         point["size"] = size
         points.append(point)
         say(f"  {size} rules: done")
-        after_each()
     return points
 
 
@@ -476,17 +475,14 @@ def speed_round(config: BenchConfig) -> dict[str, float]:
     return speed
 
 
-def bench_speed(config: BenchConfig, after_each: Callable[[], None] = lambda: None,
+def bench_speed(config: BenchConfig, between: Callable[[], None] = lambda: None,
                 ) -> dict[str, Any]:
     """The speeds, each the fastest of ``config.speed_rounds`` runs, the rounds one after the
     other (so that every speed is measured in every mood of the machine during the bench, and
     a run slowed by the machine does not decide a goal; noise only ever slows a run), with
     every run kept; the match's ratios to the world alone are those of the fastest runs; and
     the time to the kick-off."""
-    rounds = []
-    for _ in range(max(1, config.speed_rounds)):
-        rounds.append(speed_round(config))
-        after_each()
+    rounds = [speed_round(config) for _ in probed(range(max(1, config.speed_rounds)), between)]
     digits = {"world_standing": 1, "world_driving": 1}  # the world's speeds are in hundreds
     speed: dict[str, Any] = {key: round(max(r[key] for r in rounds), digits.get(key, 2))
                              for key in SPEEDS}
