@@ -47,3 +47,11 @@ The body of admissible-perception constraint C holds for the variable bindings
 Vars (a tuple, in order of first appearance): the percept cannot occur.
 *%
 #defined _inadmissible/2.
+
+%*
+#_exists_S_K(V1, ..., Vn)
+Part K of the S-th rule the compiler split (projection of local variables,
+specs/semantics.md) holds for some values of its own variables, given the
+values V1, ..., Vn of those it shares with the rule's head. Each is defined by
+its part alone and stands in the rule for it; the encoding reads none of them.
+*%

@@ -11,9 +11,10 @@ clingo's messages (unsafe variables, undefined atoms) point at the user's file, 
 ``_desire(K)`` is added when K has variables: they are then bound by the justified desires, as
 in ``intention(mark(X), goto(X)) :- ...``. Facts, inference rules and ``#external``
 declarations pass through unchanged; the number of intention and reactive rules is added as
-the fact ``_last_rule(N).``. The encoding (``asp/engine/bdi.lp`` and the files it
-includes) does the rest; this module is the only place that loads it, for the engine, the
-checker and ``bdi explain`` alike.
+the fact ``_last_rule(N).``. A rule's local variables are then projected into rules of their
+own (projection.py: the same stable models, a smaller ground program). The encoding
+(``asp/engine/bdi.lp`` and the files it includes) does the rest; this module is the only place
+that loads it, for the engine, the checker and ``bdi explain`` alike.
 """
 
 from __future__ import annotations
@@ -31,6 +32,7 @@ from . import __version__, paths
 from .language import AgentProgram, read_agent
 from .language.sources import includes_of
 from .language.syntax import global_variables, location_of, variables_in
+from .projection import project_all
 
 
 class Selection(StrEnum):
@@ -69,8 +71,10 @@ def _rule(loc: ast.Location, name: str, args: Sequence[ast.AST], body: Sequence[
     return ast.Rule(loc, _atom(loc, name, args), list(body))
 
 
-def rewrite(program: AgentProgram) -> list[ast.AST]:
-    """The agent's statements in the encoding's input predicates (interface.lp), in rule order."""
+def rewrite(program: AgentProgram, project: bool = True) -> list[ast.AST]:
+    """The agent's statements in the encoding's input predicates (interface.lp), in rule order,
+    each rule's local variables projected into rules of their own (projection.py) unless
+    ``project`` is False."""
     out: list[ast.AST] = []
     out.extend(program.directives)
     out.extend(decl.node for decl in program.sensed)
@@ -96,7 +100,7 @@ def rewrite(program: AgentProgram) -> list[ast.AST]:
     # the number of intention and reactive rules, which bounds the aggregate selection's
     # chain of rule indexes (interface.lp)
     out.append(_rule(_NOWHERE, "_last_rule", [_number(_NOWHERE, len(program.intentions))], []))
-    return out
+    return project_all(out) if project else out
 
 
 def selection_override(selection: Selection) -> str:
