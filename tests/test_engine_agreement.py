@@ -169,17 +169,24 @@ def test_sampled_percepts_vary_whatever_the_agents_size(tmp_path: Path, rules: i
     assert len(set(draws)) >= 25
 
 
-@pytest.mark.parametrize("capacity", [0, 2, 1 << 16])
-def test_a_percept_is_looked_up_alike_by_identity_and_by_value(capacity: int) -> None:
-    """SymbolMap.get_all gives every atom's value whether the object was seen before (found by
-    its id), is a new object equal to a known symbol (by value), or is unknown (None), at any
-    capacity of remembered objects."""
+@pytest.mark.parametrize(("capacity", "by_value"),
+                         [(0, False), (2, False), (1 << 16, False), (1 << 16, True)],
+                         ids=["no identity", "2 identities", "identities", "symbol values"])
+def test_a_percept_is_looked_up_alike_by_identity_and_by_value(capacity: int,
+                                                               by_value: bool) -> None:
+    """SymbolMap.get_all gives every atom's value whether the object was seen before, is a new
+    object equal to a known symbol, or is unknown (None): by the symbols' 64-bit values (the
+    pinned clingo), and without them by identity at any capacity of remembered objects, then
+    by value."""
     from clingo import Function, Number
 
     from bdi.symbols import SymbolMap
 
     known = [Function("see", [Number(i)]) for i in range(4)]
     table = SymbolMap(((sym, 10 + i) for i, sym in enumerate(known)), capacity=capacity)
+    assert table._by_rep is not None  # the pinned clingo package has them
+    if not by_value:
+        table._by_rep = None  # as a clingo package without them
     cases = [
         (known, [10, 11, 12, 13]),  # first seen: by value, then remembered
         (known, [10, 11, 12, 13]),  # the same objects again: by identity (within capacity)
@@ -190,4 +197,5 @@ def test_a_percept_is_looked_up_alike_by_identity_and_by_value(capacity: int) ->
     for percept, expected in cases:
         assert table.get_all(percept) == expected
         assert [table.get(atom) for atom in percept] == expected
-    assert len(table._kept) == min(capacity, 5)  # what it remembers stays within capacity
+    # what it remembers stays within capacity (nothing, by the symbols' values)
+    assert len(table._kept) == (0 if by_value else min(capacity, 5))

@@ -1,24 +1,29 @@
 """Dictionaries keyed by clingo symbols, fast on the per-cycle path.
 
 Hashing a ``clingo.Symbol`` or comparing two is a call into libclingo (about half a
-microsecond). The sensorial sub-layer builds each percept atom once and reuses the object, so
-most look-ups can be made by the object's identity instead: :class:`SymbolMap` and
-:class:`SymbolText` first try the object itself (an identity hit costs a tenth of a hash), then
-the symbol's value, and look a whole sequence up in one pass of C-level calls. Both keep a
-reference to every object they remember by identity (:class:`ByIdentity`), so an identity is
-never reused while it is remembered, and they stop remembering new objects past ``capacity``
-(memory stays bounded when the caller builds new objects every time).
+microsecond). clingo keeps one copy of every symbol, so a symbol's 64-bit value (``_rep`` in
+the pinned clingo package) is equal for equal symbols and for no others: :class:`SymbolMap`
+keys its values by it, and a look-up is an attribute and a dictionary of integers (a tenth of
+a hash), whatever object the caller built. :class:`SymbolText` prints, and both fall back on
+the object's identity, then the symbol's value, where the package has no ``_rep``
+(:class:`ByIdentity`): they keep a reference to every object they remember by identity, so
+an identity is never reused while it is remembered, and stop remembering new objects past
+``capacity`` (memory stays bounded when the caller builds new objects every time).
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Iterator, Sequence
+from operator import attrgetter
 from typing import Generic, TypeVar
 
 import clingo
 
 V = TypeVar("V")
 R = TypeVar("R")
+
+#: a symbol's 64-bit value in the pinned clingo package
+_REP = attrgetter("_rep")
 
 
 class ByIdentity(Generic[V]):
@@ -49,13 +54,18 @@ class ByIdentity(Generic[V]):
 
 
 class SymbolMap(ByIdentity[V]):
-    """A fixed map from symbols to values, with a fast path for symbol objects seen before
-    (an object found by value is remembered by identity with its value)."""
+    """A fixed map from symbols to values, keyed by the symbols' 64-bit values (without them,
+    with a fast path for objects seen before: an object found by value is remembered by
+    identity with its value)."""
 
     def __init__(self, items: Iterable[tuple[clingo.Symbol, V]], capacity: int = 1 << 16,
                  ) -> None:
         super().__init__(capacity)
         self._by_value: dict[clingo.Symbol, V] = dict(items)
+        #: the values by each symbol's 64-bit value (None: a clingo without ``_rep``)
+        self._by_rep: dict[int, V] | None = None
+        if all(hasattr(symbol, "_rep") for symbol in self._by_value):
+            self._by_rep = {symbol._rep: value for symbol, value in self._by_value.items()}
 
     def __len__(self) -> int:
         return len(self._by_value)
@@ -64,6 +74,8 @@ class SymbolMap(ByIdentity[V]):
         return iter(self._by_value)
 
     def get(self, symbol: clingo.Symbol) -> V | None:
+        if self._by_rep is not None:
+            return self._by_rep.get(symbol._rep)
         value = self._by_id.get(id(symbol))  # a remembered id is this very object
         if value is not None:
             return value
@@ -73,8 +85,10 @@ class SymbolMap(ByIdentity[V]):
         return value
 
     def get_all(self, symbols: Sequence[clingo.Symbol]) -> list[V | None]:
-        """``[get(s) for s in symbols]``, by identity where it can (the caller's percept atoms
-        are mostly the objects of earlier cycles)."""
+        """``[get(s) for s in symbols]``, in one C-level pass by the symbols' values (without
+        them, by identity where it can: a percept's atoms are mostly earlier cycles' objects)."""
+        if self._by_rep is not None:
+            return list(map(self._by_rep.get, map(_REP, symbols)))
         return self._all(symbols, self.get)
 
     def items(self) -> Iterable[tuple[clingo.Symbol, V]]:

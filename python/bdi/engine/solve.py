@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import bisect
 import itertools
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import replace
 from typing import Any
 
@@ -105,7 +105,9 @@ class ModelReader:
 
     def __init__(self, plans: Iterable[Symbol] = ()) -> None:
         self._plan_rank = {p: i for i, p in enumerate(sorted(plans))}
-        self._cache: dict[Symbol, tuple[str, object, tuple[object, ...]]] = {}
+        #: what each shown atom means, by its 64-bit value (or its symbol, for symbols read
+        #: from elsewhere than a model of the pinned clingo)
+        self._cache: dict[object, tuple[str, object, tuple[object, ...]]] = {}
         self._memo: dict[tuple[object, ...], Deliberation] = {}
 
     def _rank(self, plan: Symbol) -> object:
@@ -146,19 +148,23 @@ class ModelReader:
         if deliberation is None:
             if len(self._memo) >= self.MEMO:
                 self._memo.clear()
-            deliberation = self._memo[key] = self._read(list(symbols))
+            # by the symbols' values, a Python symbol made only for an atom not read before
+            deliberation = self._memo[key] = (self._read(key, Symbol) if values is not None
+                                              else self._read(key, _same))
         # models that differ only in their beliefs share their steps' objects (same_steps)
         return deliberation if beliefs is None else replace(deliberation, beliefs=beliefs)
 
-    def _read(self, symbols: list[Symbol]) -> Deliberation:
+    def _read(self, keys: Sequence[Any], symbol_of: Callable[[Any], Symbol]) -> Deliberation:
+        """The Deliberation of a model's shown atoms, each given by a key (its 64-bit value, or
+        the symbol itself) and read through ``symbol_of(key)`` when not cached."""
         found: dict[str, list[tuple[tuple[object, ...], object]]] = {
             "justified": [], "applicable": [], "reaction": [], "inadmissible": []}
         selected = None
         cache = self._cache
-        for sym in symbols:
-            entry = cache.get(sym)
+        for key in keys:
+            entry = cache.get(key)
             if entry is None:
-                entry = cache[sym] = self._parse(sym)
+                entry = cache[key] = self._parse(symbol_of(key))
             name, item, order = entry
             if name == "selected":
                 selected = item
@@ -172,6 +178,10 @@ class ModelReader:
 
         return Deliberation(ordered("justified"), ordered("applicable"), ordered("reaction"),
                             selected, ordered("inadmissible"))  # type: ignore[arg-type]
+
+
+def _same(symbol: Symbol) -> Symbol:
+    return symbol
 
 
 def read_model(symbols: Iterable[Symbol], beliefs: tuple[Symbol, ...] | None = None,
