@@ -31,7 +31,7 @@ from soccersim.actions import Command
 from ..compiler import CompiledAgent
 from ..engine.assumptions import Literals, PerceptAssumptions
 from ..engine.deliberator import Deliberator
-from ..engine.ground import ground, running_literals, sensed_literals
+from ..engine.ground import ground, running_literals, sensed_literals, solving_arguments
 from ..engine.results import Deliberation
 from ..engine.solve import ModelReader
 
@@ -59,7 +59,7 @@ class BareClingo:
     """clingo's own assign + solve + read of the shown atoms, on the engine's program."""
 
     def __init__(self, agent: CompiledAgent) -> None:
-        self.control, _ = ground(agent)
+        self.control, _ = ground(agent, arguments=solving_arguments(agent))
         self.sensed = sensed_literals(self.control, agent.program.sensed_signatures)
         self.plans = running_literals(self.control)
         self.control.assign_external(REPORT, False)

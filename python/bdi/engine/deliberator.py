@@ -29,7 +29,7 @@ from ..errors import Diagnostic
 from ..symbols import SymbolMap
 from .assumptions import Literals, PerceptAssumptions
 from .budget import Budget, ConflictBudget, Overrun, SolveWatchdog, WallClockBudget
-from .ground import ground, running_literals, sensed_literals
+from .ground import ground, running_literals, sensed_literals, solving_arguments
 from .percept_errors import Inadmissible, NoStableModel, UnknownAtoms, UnknownRunningPlan
 from .results import Cycle, Deliberation, EngineStats
 from .solve import BeliefReader, ModelReader, ShownAtoms, read_model, solve
@@ -66,7 +66,7 @@ class Deliberator:
         self._budget = budget
         self._watchdog = watchdog
         self._reuse_models = reuse_models
-        self._control, warnings = ground(agent)
+        self._control, warnings = ground(agent, arguments=solving_arguments(agent))
         self._optimizing = agent.selection == Selection.OPTIMIZE
         if isinstance(budget, ConflictBudget):
             config: Any = self._control.configuration
@@ -265,7 +265,7 @@ def deliberate_fresh(agent: CompiledAgent, percept: Iterable[Symbol],
     if running is not None:
         facts.append(f"running({running}).")
     facts.append("_report_inadmissible.")
-    control, _ = ground(agent, facts="\n".join(facts))
+    control, _ = ground(agent, facts="\n".join(facts), arguments=solving_arguments(agent))
     result, _ = solve(control, BeliefReader(control) if with_beliefs else None)
     if result is None:
         raise NoStableModel("the belief base has no stable model for this percept")

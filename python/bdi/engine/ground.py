@@ -18,7 +18,7 @@ import clingo
 from clingo import ast
 from clingo.backend import Observer
 
-from ..compiler import CompiledAgent
+from ..compiler import CompiledAgent, Selection
 from ..errors import BdiError, Diagnostic, Location, error, parse_clingo_message, warning
 from ..language import AgentProgram
 from ..language.strata import strongly_connected
@@ -168,6 +168,16 @@ def ground(agent: CompiledAgent, *, extra: Iterable[ast.AST] = (), facts: str = 
     if messages.errors:
         raise BdiError(messages.errors)
     return control, messages.warnings
+
+
+def solving_arguments(agent: CompiledAgent) -> list[str]:
+    """clingo's options for a Control that deliberates (the engine's and its floors'): under
+    the aggregate selection the program has exactly one stable model, which clasp reaches by
+    propagation alone, so the decision heuristic is clasp's ``None`` (the first free atom)
+    instead of the default VSIDS, whose upkeep every solve pays for decisions never made
+    (team agents' cycles 0.92-0.94x, 1,000 synthetic rules 0.89x: README, the levers of
+    issue 22). The optimising selection searches, and keeps clingo's default."""
+    return ["--heuristic=None"] if agent.selection == Selection.AGGREGATE else []
 
 
 def sensed_literals(control: clingo.Control, signatures: Iterable[Signature],
