@@ -37,6 +37,12 @@ SPLIT = [
     ("h(X) :- a(X), b(Y), c(Z), Y < Z.",
      ["h(X) :- a(X); _exists_1_1.", "_exists_1_1 :- b(Y); c(Z); Y < Z."]),
     ("h(X,Y) :- a(X), b(Y), c(Z).", ["h(X,Y) :- a(X); b(Y); _exists_1_1.", "_exists_1_1 :- c(Z)."]),
+    # a head variable inside arithmetic binds nothing: that part stays, the other goes
+    ("h(X) :- a(X), b(X*X,Y), c(Y), d(Z).",
+     ["h(X) :- a(X); b((X*X),Y); c(Y); _exists_1_1.", "_exists_1_1 :- d(Z)."]),
+    # nested terms and tuples bind their variables
+    ("h(X) :- a(X), b(f(X,(Y,W))), c(Y,W).",
+     ["h(X) :- a(X); _exists_1_1(X).", "_exists_1_1(X) :- b(f(X,(Y,W))); c(Y,W)."]),
 ]
 
 LEFT = [
@@ -46,6 +52,7 @@ LEFT = [
     ("h(X) :- a(X), not b(Y).", "unsafe: clingo's message stays the rule's"),
     ("h(X) :- a(X), Y = X + 1, b(Y).", "the part does not bind X"),
     ("h(X) :- a(X), b(Y), Z = Y + 1.", "a variable bound by an assignment only"),
+    ("h(X) :- a(X), b(Y+1), c(Z).", "a variable bound only inside arithmetic"),
     ("h(X) :- a(X), #count { Y : b(Y) } > 2, c(Z).", "an aggregate in the body"),
     ("h(X) :- a(X), b(Y) : c(Y); d(Z).", "a conditional literal"),
     ("h(X) :- a(X), b(1..3, Z).", "an interval"),

@@ -19,10 +19,11 @@ the parts' instances added instead of multiplied (a synthetic agent of 1,000 rul
 its solver variables; README, the levers of issue 22).
 
 Only rules the split cannot change the meaning or the messages of are split: a head that is an
-atom, a body of atoms (negated or not) and comparisons, no pool or interval, every variable in
-a positive atom of the body (clingo's messages about an unsafe rule then stay those of the
-rule as written), and a part that binds its own variables. Parts keep the user's literals and
-the rule's location, so clingo's messages point where they did.
+atom, a body of atoms (negated or not) and comparisons, no pool or interval, every variable an
+argument of a positive atom of the body, outside arithmetic (clingo's messages about an unsafe
+rule then stay those of the rule as written), and a part that binds its own variables so.
+Parts keep the user's literals and the rule's location, so clingo's messages point where they
+did.
 """
 
 from __future__ import annotations
@@ -68,6 +69,29 @@ def _is_comparison(literal: ast.AST) -> bool:
             and literal.atom.ast_type == ASTType.Comparison)
 
 
+def _bound_by(literals: Sequence[ast.AST]) -> set[str]:
+    """The variables the positive atoms among ``literals`` bind: those standing as arguments,
+    or inside plain function terms and tuples; not those inside arithmetic or an external
+    function's arguments, which clingo may not be able to solve for."""
+    names: set[str] = set()
+
+    def visit(term: ast.AST) -> None:
+        if term.ast_type == ASTType.Variable:
+            if term.name != "_":
+                names.add(term.name)
+        elif term.ast_type == ASTType.Function and not term.external:
+            for argument in term.arguments:
+                visit(argument)
+
+    for literal in literals:
+        if _is_positive_atom(literal):
+            term = literal.atom.symbol
+            if term.ast_type == ASTType.UnaryOperation:  # classical negation, -p(...)
+                term = term.argument
+            visit(term)
+    return names
+
+
 def projectable(rule: ast.AST) -> bool:
     """A rule the split keeps the meaning and the messages of (see the module's text)."""
     if rule.ast_type != ASTType.Rule or not _is_atom(rule.head):
@@ -77,8 +101,7 @@ def projectable(rule: ast.AST) -> bool:
         return False
     if _has_pool_or_interval(rule):
         return False
-    bound = {v for lit in body if _is_positive_atom(lit) for v in variables_in(lit)}
-    return set(variables_in(rule)) <= bound
+    return set(variables_in(rule)) <= _bound_by(body)
 
 
 def _parts(body: Sequence[ast.AST], local: set[str]) -> list[list[int]]:
@@ -125,8 +148,7 @@ def project(rule: ast.AST, label: int) -> list[ast.AST] | None:
     for members in parts:
         literals = [body[i] for i in members]
         part_vars = [v for lit in literals for v in variables_in(lit)]
-        bound = {v for lit in literals if _is_positive_atom(lit) for v in variables_in(lit)}
-        if not set(part_vars) <= bound:
+        if not set(part_vars) <= _bound_by(literals):
             continue  # a head variable this part does not bind: it stays in the rule
         shared = [ast.Variable(loc, v) for v in dict.fromkeys(part_vars) if v in head_vars]
         name = f"{PART_PREFIX}_{label}_{len(rules) + 1}"
