@@ -174,8 +174,8 @@ def solving_arguments(agent: CompiledAgent) -> list[str]:
     """clingo's options for a Control that deliberates (the engine's and its floors'): under
     the aggregate selection the program has exactly one stable model, which clasp reaches by
     propagation alone, so the decision heuristic is clasp's ``None`` (the first free atom)
-    instead of the default VSIDS, whose upkeep every solve pays for decisions never made
-    (team agents' cycles 0.92-0.94x, 1,000 synthetic rules 0.89x: README, the levers of
+    instead of the default VSIDS, whose upkeep every solve pays for decisions never made: the
+    1,000-rule synthetic agent's cycle 0.97x, team agents' 0.97-1.00x (README, the levers of
     issue 22). The optimising selection searches, and keeps clingo's default."""
     return ["--heuristic=None"] if agent.selection == Selection.AGGREGATE else []
 
