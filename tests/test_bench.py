@@ -138,12 +138,22 @@ def test_the_floor_and_the_sparse_lever_solve_what_the_engine_does(
 
 
 def test_interleaved_steps_take_turns_on_each_cycle() -> None:
+    """Every step runs on each cycle, and the turn rotates: each step is first, second, ...
+    equally often (the second of two back-to-back runs measures faster)."""
     calls: list[tuple[str, int]] = []
-    steps = {name: (lambda i, n=name: calls.append((n, i))) for name in ("engine", "floor")}
-    times = interleaved_times(steps, range(3, 6))
-    assert calls == [("engine", 3), ("floor", 3), ("engine", 4), ("floor", 4),
-                     ("engine", 5), ("floor", 5)]
-    assert {name: len(t) for name, t in times.items()} == {"engine": 3, "floor": 3}
+    names = ("engine", "floor", "prolog")
+    steps = {name: (lambda i, n=name: calls.append((n, i))) for name in names}
+    times = interleaved_times(steps, range(3, 9))
+    assert calls == [("engine", 3), ("floor", 3), ("prolog", 3),
+                     ("floor", 4), ("prolog", 4), ("engine", 4),
+                     ("prolog", 5), ("engine", 5), ("floor", 5),
+                     ("engine", 6), ("floor", 6), ("prolog", 6),
+                     ("floor", 7), ("prolog", 7), ("engine", 7),
+                     ("prolog", 8), ("engine", 8), ("floor", 8)]
+    places = {name: [calls[3 * k: 3 * k + 3].index((name, 3 + k)) for k in range(6)]
+              for name in names}
+    assert all(sorted(p) == [0, 0, 1, 1, 2, 2] for p in places.values())
+    assert {name: len(t) for name, t in times.items()} == {name: 6 for name in names}
     assert all(t >= 0 for spent in times.values() for t in spent)
 
 

@@ -41,7 +41,8 @@ def interleaved(steps: dict[str, Callable[[int], object]], count: int, warmup: i
                 ) -> dict[str, Latency]:
     """Run every step(i) in turn for each i, warmup + count times: the variants share the
     machine's state from moment to moment (a load that comes and goes weighs on them alike),
-    so their ratios are fair; statistics over the last count runs, in milliseconds."""
+    and take every place in the turn alike (interleaved_times), so their ratios are fair;
+    statistics over the last count runs, in milliseconds."""
     warm_up(steps, warmup)
     times = interleaved_times(steps, range(warmup, warmup + count))
     return {name: summarize(t) for name, t in times.items()}
@@ -56,11 +57,16 @@ def warm_up(steps: Mapping[str, Callable[[int], object]], count: int) -> None:
 
 def interleaved_times(steps: Mapping[str, Callable[[int], object]], indexes: Iterable[int],
                       ) -> dict[str, list[float]]:
-    """Every step(i) in turn for each i of ``indexes``, and the milliseconds each took."""
+    """Every step(i) in turn for each i of ``indexes``, and the milliseconds each took. The turn
+    rotates from one index to the next (the k-th index starts with the k-th step, modulo their
+    number): of two steps run back to back on the same cycle, the second measured 1-9% faster
+    whatever it was (2026-12-22), so each step takes every place in the turn equally often."""
     times: dict[str, list[float]] = {name: [] for name in steps}
+    order = list(steps.items())
     clock = time.perf_counter
-    for i in indexes:
-        for name, step in steps.items():
+    for k, i in enumerate(indexes):
+        first = k % len(order)
+        for name, step in order[first:] + order[:first]:
             start = clock()
             step(i)
             times[name].append((clock() - start) * 1000.0)
