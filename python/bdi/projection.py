@@ -29,10 +29,9 @@ did.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
 
 from clingo import ast
-
-from .language.syntax import variables_in
 
 #: the predicate name of part K of projected rule S
 PART_PREFIX = "_exists"
@@ -40,74 +39,110 @@ PART_PREFIX = "_exists"
 ASTType = ast.ASTType
 
 
-def _has_pool_or_interval(node: ast.AST) -> bool:
-    found: list[bool] = []
+def _scan(node: ast.AST, names: list[str], binds: set[str] | None) -> bool:
+    """Add the node's variables to ``names`` in order of first appearance (``_`` aside) and,
+    given ``binds``, those it binds (the node being a positive atom's term: the variables
+    standing as arguments, or inside plain function terms and tuples; not those inside
+    arithmetic or an external function's arguments, which clingo may not be able to solve
+    for); say whether the node holds a pool or an interval. One walk of clingo's AST, the
+    usual nodes of a rule taken apart directly, since each look at a node is a call into
+    libclingo."""
+    kind = node.ast_type
+    if kind == ASTType.Variable:
+        name = node.name
+        if name != "_":
+            if name not in names:
+                names.append(name)
+            if binds is not None:
+                binds.add(name)
+        return False
+    if kind == ASTType.SymbolicTerm:
+        return False
+    found = False
+    if kind == ASTType.Function:
+        inner = None if node.external else binds
+        for argument in node.arguments:
+            found = _scan(argument, names, inner) or found
+        return found
+    found = kind in (ASTType.Pool, ASTType.Interval)
+    for key in node.child_keys:  # anything else binds nothing
+        child = getattr(node, key)
+        if child is None:
+            continue
+        if isinstance(child, ast.AST):
+            found = _scan(child, names, None) or found
+        else:  # a sequence of nodes
+            for item in child:
+                found = _scan(item, names, None) or found
+    return found
 
-    class _Find(ast.Transformer):
-        def visit_Pool(self, pool: ast.AST) -> ast.AST:
-            found.append(True)
-            return pool
 
-        def visit_Interval(self, interval: ast.AST) -> ast.AST:
-            found.append(True)
-            return interval
-
-    _Find()(node)
-    return bool(found)
+def _atom_term(atom: ast.AST) -> ast.AST:
+    """A symbolic atom's term, past its classical negation (``-p(...)``)."""
+    term: ast.AST = atom.symbol
+    if term.ast_type == ASTType.UnaryOperation:
+        term = term.argument
+    return term
 
 
-def _is_atom(literal: ast.AST) -> bool:
-    return literal.ast_type == ASTType.Literal and literal.atom.ast_type == ASTType.SymbolicAtom
+@dataclass
+class _Body:
+    """What the split needs of a rule, each literal walked once: the head's variables, and
+    each body literal's variables (in order of first appearance) and those it binds."""
+
+    literals: list[ast.AST]
+    head_vars: list[str]
+    variables: list[list[str]]
+    binds: list[set[str]]
 
 
-def _is_positive_atom(literal: ast.AST) -> bool:
-    return _is_atom(literal) and literal.sign == ast.Sign.NoSign
-
-
-def _is_comparison(literal: ast.AST) -> bool:
-    return (literal.ast_type == ASTType.Literal and literal.sign == ast.Sign.NoSign
-            and literal.atom.ast_type == ASTType.Comparison)
-
-
-def _bound_by(literals: Sequence[ast.AST]) -> set[str]:
-    """The variables the positive atoms among ``literals`` bind: those standing as arguments,
-    or inside plain function terms and tuples; not those inside arithmetic or an external
-    function's arguments, which clingo may not be able to solve for."""
-    names: set[str] = set()
-
-    def visit(term: ast.AST) -> None:
-        if term.ast_type == ASTType.Variable:
-            if term.name != "_":
-                names.add(term.name)
-        elif term.ast_type == ASTType.Function and not term.external:
-            for argument in term.arguments:
-                visit(argument)
-
-    for literal in literals:
-        if _is_positive_atom(literal):
-            term = literal.atom.symbol
-            if term.ast_type == ASTType.UnaryOperation:  # classical negation, -p(...)
-                term = term.argument
-            visit(term)
-    return names
+def _analysed(rule: ast.AST) -> _Body | None:
+    """The rule's body analysed, or None when the split could change the rule's meaning or
+    clingo's messages about it (see the module's text)."""
+    if rule.ast_type != ASTType.Rule:
+        return None
+    head = rule.head
+    if head.ast_type != ASTType.Literal or head.atom.ast_type != ASTType.SymbolicAtom:
+        return None
+    head_vars: list[str] = []
+    if _scan(head.atom.symbol, head_vars, None):
+        return None
+    literals = list(rule.body)
+    variables: list[list[str]] = []
+    binds: list[set[str]] = []
+    for lit in literals:
+        if lit.ast_type != ASTType.Literal:
+            return None
+        atom, positive = lit.atom, lit.sign == ast.Sign.NoSign
+        kind = atom.ast_type
+        names: list[str] = []
+        bound: set[str] = set()
+        if kind == ASTType.SymbolicAtom:
+            pooled = _scan(_atom_term(atom), names, bound if positive else None)
+        elif kind == ASTType.Comparison and positive:
+            pooled = _scan(atom, names, None)
+        else:
+            return None  # an aggregate, a conditional literal, a negated comparison, ...
+        if pooled:
+            return None
+        variables.append(names)
+        binds.append(bound)
+    every = set().union(*binds)
+    if not set(head_vars) <= every or any(not set(names) <= every for names in variables):
+        return None
+    return _Body(literals, head_vars, variables, binds)
 
 
 def projectable(rule: ast.AST) -> bool:
     """A rule the split keeps the meaning and the messages of (see the module's text)."""
-    if rule.ast_type != ASTType.Rule or not _is_atom(rule.head):
-        return False
-    body = list(rule.body)
-    if not all(_is_atom(lit) or _is_comparison(lit) for lit in body):
-        return False
-    if _has_pool_or_interval(rule):
-        return False
-    return set(variables_in(rule)) <= _bound_by(body)
+    return _analysed(rule) is not None
 
 
-def _parts(body: Sequence[ast.AST], local: set[str]) -> list[list[int]]:
-    """The indexes of the body's literals linked by shared local variables, part by part in
-    the order of each part's first literal (literals without a local variable in none)."""
-    owner = list(range(len(body)))
+def _parts(variables: Sequence[Sequence[str]], local: set[str]) -> list[list[int]]:
+    """The indexes of the body's literals (given by their variables) linked by shared local
+    variables, part by part in the order of each part's first literal (literals without a
+    local variable in none)."""
+    owner = list(range(len(variables)))
 
     def root(i: int) -> int:
         while owner[i] != i:
@@ -116,16 +151,16 @@ def _parts(body: Sequence[ast.AST], local: set[str]) -> list[list[int]]:
         return i
 
     first_with: dict[str, int] = {}
-    for i, lit in enumerate(body):
-        for name in variables_in(lit):
+    for i, names in enumerate(variables):
+        for name in names:
             if name in local:
                 if name in first_with:
                     owner[root(i)] = root(first_with[name])
                 else:
                     first_with[name] = i
     parts: dict[int, list[int]] = {}
-    for i, lit in enumerate(body):
-        if set(variables_in(lit)) & local:
+    for i, names in enumerate(variables):
+        if local.intersection(names):
             parts.setdefault(root(i), []).append(i)
     return sorted(parts.values(), key=lambda part: part[0])
 
@@ -133,22 +168,24 @@ def _parts(body: Sequence[ast.AST], local: set[str]) -> list[list[int]]:
 def project(rule: ast.AST, label: int) -> list[ast.AST] | None:
     """The rule with its local variables' parts split off (the rule first, then its parts,
     named ``_exists_<label>_<K>``), or None when it is left as written."""
-    if not projectable(rule):
+    body = _analysed(rule)
+    if body is None:
         return None
-    body = list(rule.body)
-    head_vars = set(variables_in(rule.head))
-    local = {v for lit in body for v in variables_in(lit)} - head_vars
-    parts = _parts(body, local)
-    if not parts or (len(parts) == 1 and len(parts[0]) == len(body)):
-        return None  # nothing local, or one part that is the whole body: nothing to gain
+    head_vars = set(body.head_vars)
+    local = {v for names in body.variables for v in names} - head_vars
+    if not local:
+        return None
+    parts = _parts(body.variables, local)
+    if len(parts) == 1 and len(parts[0]) == len(body.literals):
+        return None  # one part that is the whole body: nothing to gain
     loc = rule.location
     split: dict[int, ast.AST] = {}  # first literal's index -> the atom standing for its part
     dropped: set[int] = set()
     rules: list[ast.AST] = []
     for members in parts:
-        literals = [body[i] for i in members]
-        part_vars = [v for lit in literals for v in variables_in(lit)]
-        if not set(part_vars) <= _bound_by(literals):
+        literals = [body.literals[i] for i in members]
+        part_vars = [v for i in members for v in body.variables[i]]
+        if not set(part_vars) <= set().union(*(body.binds[i] for i in members)):
             continue  # a head variable this part does not bind: it stays in the rule
         shared = [ast.Variable(loc, v) for v in dict.fromkeys(part_vars) if v in head_vars]
         name = f"{PART_PREFIX}_{label}_{len(rules) + 1}"
@@ -158,7 +195,7 @@ def project(rule: ast.AST, label: int) -> list[ast.AST] | None:
         dropped.update(members)
     if not rules:
         return None
-    kept = [split.get(i, lit) for i, lit in enumerate(body)
+    kept = [split.get(i, lit) for i, lit in enumerate(body.literals)
             if i in split or i not in dropped]
     return [ast.Rule(loc, rule.head, kept), *rules]
 
