@@ -58,9 +58,9 @@ def _scan(node: ast.AST, names: list[str], binds: set[str] | None) -> bool:
         return False
     if kind == ASTType.SymbolicTerm:
         return False
-    found = False
     if kind == ASTType.Function:
         inner = None if node.external else binds
+        found = False
         for argument in node.arguments:
             found = _scan(argument, names, inner) or found
         return found
@@ -131,11 +131,6 @@ def _analysed(rule: ast.AST) -> _Body | None:
     if not set(head_vars) <= every or any(not set(names) <= every for names in variables):
         return None
     return _Body(literals, head_vars, variables, binds)
-
-
-def projectable(rule: ast.AST) -> bool:
-    """A rule the split keeps the meaning and the messages of (see the module's text)."""
-    return _analysed(rule) is not None
 
 
 def _parts(variables: Sequence[Sequence[str]], local: set[str]) -> list[list[int]]:

@@ -4,8 +4,9 @@ Hashing a ``clingo.Symbol`` or comparing two is a call into libclingo (about hal
 microsecond). clingo keeps one copy of every symbol, so a symbol's 64-bit value (``_rep`` in
 the pinned clingo package) is equal for equal symbols and for no others: :class:`SymbolMap`
 keys its values by it, and a look-up is an attribute and a dictionary of integers (a tenth of
-a hash), whatever object the caller built. :class:`SymbolText` prints, and both fall back on
-the object's identity, then the symbol's value, where the package has no ``_rep``
+a hash), whatever object the caller built. :class:`SymbolText`, which prints symbols, and
+:class:`SymbolMap` where the package has no ``_rep``, first try the object's identity (the
+sensorial sub-layer and a model's beliefs reuse their objects), then the symbol's value
 (:class:`ByIdentity`): they keep a reference to every object they remember by identity, so
 an identity is never reused while it is remembered, and stop remembering new objects past
 ``capacity`` (memory stays bounded when the caller builds new objects every time).
