@@ -207,6 +207,39 @@ def test_selection(agent, case: Case, expected, selection: Selection) -> None:
         assert selected.kind == ("reaction" if expected[1] is None else "intention")
 
 
+CANDIDATES = [
+    # (case, the candidates of the aggregate selection in their order: (rule, plan, importance))
+    (Case("reactions first, then importance, rule, plan",
+          "desire(d, 1) :- u.\ndesire(e, 5).\nintention(d, p(2)) :- u.\n"
+          "intention(d, p(1)) :- v.\nintention(e, q(X)) :- s(X).\nreaction(r(X)) :- t(X), u."),
+     [(4, "r(a)", "none"), (4, "r(b)", "none"), (4, "r(c)", "none"), (3, "q(a)", "5"),
+      (3, "q(b)", "5"), (3, "q(c)", "5"), (1, "p(2)", "1"), (2, "p(1)", "1")]),
+    (Case("a desire that is never justified has no candidate",
+          "#defined never/0.\ndesire(d, 1) :- never.\ndesire(e, 2) :- u.\n"
+          "intention(d, a) :- u.\nintention(e, b) :- u."), [(2, "b", "2")]),
+    (Case("one plan at each importance its desire can have",
+          "desire(d, 1) :- u.\ndesire(d, 3) :- v.\nintention(d, a) :- u."),
+     [(1, "a", "3"), (1, "a", "1")]),
+    (Case("a running-plan precondition over the plans a rule proposes",
+          "desire(d, 1) :- u.\nintention(d, a) :- u.\nintention(d, b) :- running(a)."),
+     [(1, "a", "1"), (2, "b", "1")]),
+    (Case("nothing can apply", "#defined never/0.\nintention(d, a) :- never."), []),
+]
+
+
+@pytest.mark.parametrize(("case", "expected"), CANDIDATES, ids=[c[0].name for c in CANDIDATES])
+def test_the_candidates_of_step_5_in_selection_order(agent, case: Case, expected) -> None:
+    compiled = agent(case.program)
+    facts = clingo.Control()
+    facts.add("base", [], compiled.candidates)
+    facts.ground([("base", [])])
+    found = sorted((a.symbol.arguments for a in facts.symbolic_atoms.by_signature("_candidate", 4)),
+                   key=lambda arguments: arguments[0].number)
+    assert [n.number for n, *_ in found] == list(range(1, len(expected) + 1))
+    assert [(r.number, str(p), str(i)) for _, r, p, i in found] == expected
+    assert agent(case.program, Selection.OPTIMIZE).candidates == ""
+
+
 # --------------------------------------------------------------------------- the cycle
 
 CYCLE_AGENT = HEADER + """

@@ -34,12 +34,15 @@ Reactive rule R, `reaction(P) :- Guard.`, has a guard that holds.
 #defined _reaction_rule/2.
 
 %*
-#_last_rule(N)
-A fact: N is the number of intention and reactive rules, the highest RuleIndex
-(0 when there are none). It bounds the chain of rule indexes along which the
-aggregate selection finds the earliest applicable rule (select-aggregate.lp).
+#_candidate(N, R, P, Imp)
+A fact: the N-th candidate of step 5 (N = 1, 2, ...), in the order of
+_candidate_key (select-aggregate.lp): plan P of rule R, with importance Imp, or
+`none` for a reactive rule. The compiler finds the candidates by grounding the
+program once without them: every instance of _applicable/3 and _reaction_rule/2
+that can be true for some percept and running plan (python/bdi/compiler.py).
+Only the aggregate selection has candidates.
 *%
-#defined _last_rule/1.
+#defined _candidate/4.
 
 %*
 #_inadmissible(C, Vars)

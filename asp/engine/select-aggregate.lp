@@ -1,32 +1,39 @@
 % =============================================================================
-% Step 5, selection by aggregates: the one stable model names the selected plan,
-% without search. The default policy (chosen by measurement, specs/semantics.md);
-% its rules ground only under _policy(aggregate).
+% Step 5, selection along the candidates: the one stable model names the
+% selected plan, without search. The default policy (chosen by measurement,
+% specs/semantics.md); its rules ground only under _policy(aggregate).
+%
+% Every intention and reactive rule instance that could ever apply is a
+% candidate, numbered by the compiler in the order of step 5 (_candidate/4,
+% interface.lp); the selected plan is the first candidate that applies. The
+% chain along the numbers is linear in the candidates, and no rule of it has
+% an aggregate.
 % =============================================================================
 
-% - _first_reaction/1 ---------------------------------------------------------
-% The first applicable reactive rule in rule order.
-_first_reaction(R) :- _policy(aggregate), _reacting, R = #min { R' : _reaction_rule(R', _) }.
+#program selection_order.
 
-% - _top_importance/1 ---------------------------------------------------------
-% The highest importance among applicable intentions.
-_top_importance(I) :- _policy(aggregate), _deliberating, I = #max { J : _applicable(_, _, J) }.
+% - _candidate_key/4 ----------------------------------------------------------
+% The order of step 5, as clingo's order of terms on Key: reactive rules first,
+% by rule index, then plan; then intentions, by importance (the highest first),
+% rule index, plan. Grounded once, by the compiler, over the instances that can
+% be true (this program part is not part of the program a cycle solves).
+_candidate_key((0, 0, R, P), R, P, none) :- _policy(aggregate), _reaction_rule(R, P).
+_candidate_key((1, -I, R, P), R, P, I) :- _policy(aggregate), _applicable(R, P, I).
 
-% - _top_rule/2 ---------------------------------------------------------------
-% The earliest intention rule that applies at the highest importance I. Every
-% rule applicable at I marks the indexes after its own, up to _last_rule, as
-% outranked; the one it leaves unmarked is the earliest. (As `R = #min {...}`
-% this grounded one rule per pair of applicable instances: 190,000 of the
-% 297,000 ground rules of a 1,500-rule agent; the chain is linear.)
-_at_top(R, I) :- _top_importance(I), _applicable(R, _, I).
-_outranked(R + 1) :- _at_top(R, _), _last_rule(N), R < N.
-_outranked(R + 1) :- _outranked(R), _last_rule(N), R < N.
-_top_rule(R, I) :- _at_top(R, I), not _outranked(R).
+#program base.
+
+% - _offered/1 ----------------------------------------------------------------
+% Candidate N applies: its reactive rule's guard holds, or it is an applicable
+% intention.
+_offered(N) :- _policy(aggregate), _candidate(N, R, P, none), _reaction_rule(R, P).
+_offered(N) :- _policy(aggregate), _candidate(N, R, P, I), _applicable(R, P, I).
+
+% - _passed/1 -----------------------------------------------------------------
+% Some candidate numbered before N applies.
+_passed(N + 1) :- _offered(N), _candidate(N + 1, _, _, _).
+_passed(N + 1) :- _passed(N), _candidate(N + 1, _, _, _).
 
 % - _selected/3 ---------------------------------------------------------------
-% Within one rule, instances tie-break to the plan smallest in clingo's term order.
-% (The intention's minimum as a bound, not an assignment `P = #min {...}`: one
-% ground rule per instance where the assignment grounds one per pair.)
-_selected(P, none, R) :- _first_reaction(R), P = #min { Q : _reaction_rule(R, Q) }.
-_selected(P, I, R) :- _top_rule(R, I), _applicable(R, P, I),
-                      #min { Q : _applicable(R, Q, I) } >= P.
+% The first candidate that applies is selected (importance `none` for a
+% reactive rule).
+_selected(P, I, R) :- _candidate(N, R, P, I), _offered(N), not _passed(N).

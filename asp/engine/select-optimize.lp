@@ -5,6 +5,15 @@
 % ground only under _policy(optimize).
 % =============================================================================
 
+% - _reacting/0 ---------------------------------------------------------------
+% Step 2: some reactive rule applies; the cycle then selects among reactive
+% rules alone.
+_reacting :- _policy(optimize), _reaction_rule(_, _).
+
+% - _deliberating/0 -----------------------------------------------------------
+% No reactive rule applies and some intention does: select among intentions.
+_deliberating :- _policy(optimize), not _reacting, _applicable(_, _, _).
+
 % - _choose_reaction/2 --------------------------------------------------------
 % When a reactive rule applies, exactly one applicable reactive rule is chosen.
 1 { _choose_reaction(R, P) : _reaction_rule(R, P) } 1 :- _policy(optimize), _reacting.

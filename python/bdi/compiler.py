@@ -10,11 +10,14 @@ clingo's messages (unsafe variables, undefined atoms) point at the user's file, 
 
 ``_desire(K)`` is added when K has variables: they are then bound by the justified desires, as
 in ``intention(mark(X), goto(X)) :- ...``. Facts, inference rules and ``#external``
-declarations pass through unchanged; the number of intention and reactive rules is added as
-the fact ``_last_rule(N).``. A rule's local variables are then projected into rules of their
-own (projection.py: the same stable models, a smaller ground program). The encoding
+declarations pass through unchanged. A rule's local variables are then projected into rules of
+their own (projection.py: the same stable models, a smaller ground program). The encoding
 (``asp/engine/bdi.lp`` and the files it includes) does the rest; this module is the only place
 that loads it, for the engine, the checker and ``bdi explain`` alike.
+
+Under the aggregate selection the program also holds the candidates of step 5, numbered in
+selection order (``_candidate/4``, interface.lp): the compiler grounds the program once without
+them and numbers the instances of ``_candidate_key/4`` it finds (CompiledAgent.candidates).
 """
 
 from __future__ import annotations
@@ -23,12 +26,14 @@ import hashlib
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from enum import StrEnum
+from functools import cached_property
 from pathlib import Path
 
 import clingo
 from clingo import ast
 
 from . import __version__, paths
+from .bounded import GroundLimitExceeded, ground_bounded
 from .language import AgentProgram, read_agent
 from .language.sources import includes_of
 from .language.syntax import global_variables, location_of, variables_in
@@ -50,8 +55,9 @@ DEFAULT_SELECTION = Selection.AGGREGATE
 DEFAULT_GROUND_LIMIT = 200_000
 
 
-#: where the statements the compiler adds of its own come from (none of the user's)
-_NOWHERE = ast.Location(ast.Position("<compiler>", 1, 1), ast.Position("<compiler>", 1, 1))
+#: the program part of select-aggregate.lp that orders the candidates of step 5, grounded only
+#: to find them
+SELECTION_ORDER = "selection_order"
 
 
 def _function(loc: ast.Location, name: str, args: Sequence[ast.AST]) -> ast.AST:
@@ -97,9 +103,6 @@ def rewrite(program: AgentProgram, project: bool = True) -> list[ast.AST]:
         if variables_in(r.goal):
             body.append(_atom(loc, "_desire", [r.goal]))
         out.append(_rule(loc, "_intention_rule", [_number(loc, r.index), r.goal, r.plan], body))
-    # the number of intention and reactive rules, which bounds the aggregate selection's
-    # chain of rule indexes (interface.lp)
-    out.append(_rule(_NOWHERE, "_last_rule", [_number(_NOWHERE, len(program.intentions))], []))
     return project_all(out) if project else out
 
 
@@ -160,14 +163,41 @@ class CompiledAgent:
 
     def load(self, control: clingo.Control, extra: Iterable[ast.AST] = (),
              extra_files: Iterable[Path] = ()) -> None:
-        """Add the rewritten agent, ``extra`` statements and the encoding to a Control (not
-        yet grounded)."""
+        """Add the rewritten agent, its candidates, ``extra`` statements and the encoding to a
+        Control (not yet grounded)."""
+        self._load(control, extra, extra_files)
+        if self.candidates:
+            control.add("base", [], self.candidates)
+
+    def _load(self, control: clingo.Control, extra: Iterable[ast.AST] = (),
+              extra_files: Iterable[Path] = ()) -> None:
         with ast.ProgramBuilder(control) as builder:
             for stmt in self.statements:
                 builder.add(stmt)
             for stmt in extra:
                 builder.add(stmt)
         load_encoding(control, self.selection, extra_files)
+
+    @cached_property
+    def candidates(self) -> str:
+        """The facts ``_candidate(N, R, P, Imp).`` of the aggregate selection, one a line:
+        every instance of ``_candidate_key/4`` (select-aggregate.lp) that grounding the program
+        without them finds, numbered in clingo's order of their keys. Empty under the optimising
+        selection, and when that grounding fails: the Control the caller grounds then fails the
+        same way and reports where."""
+        if self.selection != Selection.AGGREGATE:
+            return ""
+        control = clingo.Control(logger=lambda code, message: None)
+        self._load(control)
+        try:
+            ground_bounded(control, self.ground_limit, (("base", ()), (SELECTION_ORDER, ())))
+        except (GroundLimitExceeded, RuntimeError):
+            return ""
+        keyed = [atom.symbol.arguments
+                 for atom in control.symbolic_atoms.by_signature("_candidate_key", 4)]
+        keyed.sort(key=lambda arguments: arguments[0])
+        return "".join(f"_candidate({n},{rule},{plan},{importance}).\n"
+                       for n, (_, rule, plan, importance) in enumerate(keyed, 1))
 
     def rule_table(self) -> list[str]:
         lines = []
@@ -200,6 +230,10 @@ class CompiledAgent:
             parts.append(f"% {location_of(stmt)}")
             parts.append(str(stmt))
         parts.append("")
+        if self.candidates:
+            parts.append("% ==== the candidates of step 5 in selection order, found by grounding "
+                         "this program once without them ====")
+            parts.append(self.candidates)
         parts.append(f"% ==== {paths.ENGINE_ENTRY.relative_to(paths.ROOT)} ====")
         parts.extend(_inline(paths.ENGINE_ENTRY))
         return "\n".join(parts) + "\n"

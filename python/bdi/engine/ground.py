@@ -2,22 +2,21 @@
 bound on the ground program's size, and the program literals of the sensed atoms and of the
 running plan.
 
-The bound counts ground rules as clingo produces them (a program observer), and stops the
-grounding past the limit: a rule whose instances run away (``p(1..100000000).``, a large cross
-product) ends in a located error instead of exhausting memory. The rule is found by grounding
-the agent's statements again one program part at a time, in the order of their dependencies,
-until the limit is passed.
+The bound (bounded.py) stops the grounding past the limit: a rule whose instances run away
+(``p(1..100000000).``, a large cross product) ends in a located error instead of exhausting
+memory. The rule is found by grounding the agent's statements again one program part at a time,
+in the order of their dependencies, until the limit is passed.
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable
 from pathlib import Path
 
 import clingo
 from clingo import ast
-from clingo.backend import Observer
 
+from ..bounded import GroundLimitExceeded, RuleCounter, ground_bounded
 from ..compiler import CompiledAgent, Selection
 from ..errors import BdiError, Diagnostic, Location, error, parse_clingo_message, warning
 from ..language import AgentProgram
@@ -25,37 +24,6 @@ from ..language.strata import strongly_connected
 from ..language.syntax import RUNNING, Signature, body_atoms, location_of
 
 Symbol = clingo.Symbol
-
-
-class GroundLimitExceeded(Exception):
-    """Grounding produced more ground rules than its limit."""
-
-
-class RuleCounter(Observer):
-    """A clingo program observer that counts ground rules and stops the grounding past
-    ``limit`` (raising from the observer aborts ``Control.ground``)."""
-
-    def __init__(self, limit: int) -> None:
-        self.limit = limit
-        self.rules = 0
-
-    def rule(self, choice: bool, head: Sequence[int], body: Sequence[int]) -> None:
-        self.rules += 1
-        if self.rules > self.limit:
-            raise GroundLimitExceeded
-
-    def weight_rule(self, choice: bool, head: Sequence[int], lower_bound: int,
-                    body: Sequence[tuple[int, int]]) -> None:
-        self.rule(choice, head, ())
-
-
-def ground_bounded(control: clingo.Control, limit: int | None,
-                   parts: Sequence[tuple[str, Sequence[Symbol]]] = (("base", ()),)) -> None:
-    """``control.ground(parts)``, stopped with GroundLimitExceeded past ``limit`` ground rules
-    (None: unbounded)."""
-    if limit is not None:
-        control.register_observer(RuleCounter(limit))
-    control.ground(list(parts))
 
 
 def runaway(program: AgentProgram, limit: int) -> BdiError:

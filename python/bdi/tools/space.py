@@ -16,8 +16,9 @@ from typing import Any
 import clingo
 from clingo import ast
 
+from ..bounded import GroundLimitExceeded, ground_bounded
 from ..compiler import DEFAULT_GROUND_LIMIT
-from ..engine.ground import GroundLimitExceeded, ground_bounded, runaway
+from ..engine.ground import runaway
 from ..errors import BdiError, error
 from ..language import AgentProgram
 
