@@ -171,6 +171,7 @@ class CompiledAgent:
 
     def _load(self, control: clingo.Control, extra: Iterable[ast.AST] = (),
               extra_files: Iterable[Path] = ()) -> None:
+        """``load`` without the candidates (what finding them grounds)."""
         with ast.ProgramBuilder(control) as builder:
             for stmt in self.statements:
                 builder.add(stmt)
