@@ -9,6 +9,7 @@ from pathlib import Path
 import pytest
 from clingo import Function, Symbol
 
+from bdi.bench import suite
 from bdi.bench.common import interleaved_times
 from bdi.bench.floor import BareClingo, SparseAssumptions
 from bdi.bench.suite import VARIANTS, BenchConfig, anchor_goals, run, table
@@ -103,6 +104,35 @@ def test_the_anchor_goals_at_1000_rules(tabled: float, incremental: float,
                 "(varying percepts)", "value": "4.0 ms; Prolog: no cycle in 100 s", "met": True}
     big["prolog_incremental"] = "failed: the reference did not answer within 10 s"
     assert not anchor_goals(big)[1]["met"]  # a failure is no figure, and meets no goal
+    # one slow cycle (a tabled program's first fills its tables) is no p99 of the replay
+    big["prolog_tabled"] = {"load_s": 1.0, "cycles": 1,
+                            "inside": {"median_ms": 50.0, "p99_ms": 50.0}}
+    assert anchor_goals(big)[0] == {
+        "goal": "multishot p99 at most 0.7x the tabled Prolog p99 on 1,000 rules "
+                "(varying percepts)",
+        "value": "not measured on the replay: the tabled Prolog timed on 1 cycle(s) only, 50 ms",
+        "met": False}
+
+
+@pytest.mark.parametrize(("cycle_s", "slow"), [
+    ([1.5, 0.01], True),     # a first cycle over 1 s: one cycle is the figure
+    ([0.3, 0.05], False),    # a slow first (tables filled), a warm second: 500 x 0.05 = 25 s
+    ([0.05, 0.15], True),    # a warm second that would make the replay 75 s, over half of 100
+])
+def test_a_reference_too_slow_to_replay_is_judged_on_its_warm_cycle(
+        monkeypatch: pytest.MonkeyPatch, cycle_s: list[float], slow: bool) -> None:
+    clock = [0.0]
+    monkeypatch.setattr(suite.time, "perf_counter", lambda: clock[0])
+
+    class Reference:
+        def __init__(self) -> None:
+            self.cycles = iter(cycle_s)
+
+        def deliberate(self, *_: object) -> None:
+            clock[0] += next(self.cycles)
+
+    replay = [((), None)] * 500
+    assert suite._slow_cycles(Reference(), replay, 100.0) is slow  # type: ignore[arg-type]
 
 
 ADMISSIBLE = """

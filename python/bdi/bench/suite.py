@@ -309,26 +309,37 @@ def _with_budget(seconds: float, prolog: PrologProcess, work: Callable[[], Any])
         timer.cancel()
 
 
+def _slow_cycles(reference: ReferenceAgent, replay: Cycles, budget: float) -> bool:
+    """Whether the reference is too slow to replay ``replay`` in half of ``budget``: its first
+    cycle over 1 s, or its second (warm) one that slow per cycle of the replay."""
+    took = 0.0
+    for i in range(min(2, len(replay))):
+        t0 = time.perf_counter()
+        reference.deliberate(*replay[i])
+        took = time.perf_counter() - t0
+        if took > 1.0:
+            return True
+    return took * len(replay) > budget / 2
+
+
 def _prolog_point(agent: CompiledAgent, replay: Cycles, budget: float,
                   tabling: Tabling, between: Callable[[int, int], None], blocks: int,
                   ) -> dict[str, Any] | str:
     """The Prolog reference, or an anchor, on a scaling replay in a process of its own (so
     that the budget's kill stops it alone): load time and the times inside Prolog after the
-    warm-up, or the one cycle when the first is slow (over 1 s, or slow enough that the replay
-    would take more than half the budget), or what did not finish in budget. The cycles after
-    the warm-up are cut into ``blocks`` blocks, and between(lo, hi) runs before Prolog times
-    each block: the engine's turn on the same cycles (its time counts against the budget
-    too)."""
+    warm-up, or the one cycle when it is slow (the first over 1 s, or the second, warm, slow
+    enough that the replay would take more than half the budget: a tabled program's first
+    cycle fills its tables, and the pipe's round trip counts), or what did not finish in
+    budget. The cycles after the warm-up are cut into ``blocks`` blocks, and between(lo, hi)
+    runs before Prolog times each block: the engine's turn on the same cycles (its time counts
+    against the budget too)."""
     # the budget bounds the whole point; no request of its own is bounded tighter
     with PrologProcess(timeout=budget) as prolog:
         def run() -> dict[str, Any]:
             t0 = time.perf_counter()
             reference = prolog.load(agent, tabling)
             load_s = time.perf_counter() - t0
-            t0 = time.perf_counter()
-            reference.deliberate(*replay[0])  # one cycle first: is it slow?
-            first = time.perf_counter() - t0
-            if first > 1.0 or first * len(replay) > budget / 2:  # a replay would not finish
+            if _slow_cycles(reference, replay, budget):  # a replay would not finish
                 inside = [reference.last_micros]  # in its budget: that cycle is the figure
             else:
                 reference.timed_cycles(replay[:WARMUP])
@@ -676,9 +687,12 @@ def _prolog_cell(pro: dict[str, Any] | str | None) -> str:
     """A scaling point's Prolog figure: median/p99, the one slow cycle, or why there is none."""
     if not isinstance(pro, dict):
         return str(pro or "-")
-    if pro["cycles"] < 10:
+    if pro["cycles"] < ANCHOR_CYCLES:
         return f"{pro['inside']['median_ms']:.0f} ({pro['cycles']} cycle)"
     return f"{pro['inside']['median_ms']:.3f}/{pro['inside']['p99_ms']:.3f}"
+
+
+ANCHOR_CYCLES = 10  # fewer timed cycles than this are a slow program's one cycle, no p99
 
 
 def anchor_goals(big: dict[str, Any]) -> list[dict[str, Any]]:
@@ -691,7 +705,14 @@ def anchor_goals(big: dict[str, Any]) -> list[dict[str, Any]]:
         goal = (f"multishot p99 at most {bound:.1f}x the {name} Prolog p99 on 1,000 rules "
                 f"(varying percepts)")
         percepts = f"{big.get('distinct_percepts', '?')} distinct percepts"
-        if isinstance(anchor, dict):
+        if isinstance(anchor, dict) and anchor["cycles"] < ANCHOR_CYCLES:
+            # one slow cycle (a tabled program's, filling its tables) is no p99 of the replay
+            found.append({"goal": goal, "value": f"not measured on the replay: the {name} "
+                                                 f"Prolog timed on {anchor['cycles']} cycle(s) "
+                                                 f"only, {anchor['inside']['median_ms']:.0f} "
+                                                 f"ms",
+                          "met": False})
+        elif isinstance(anchor, dict):
             r = big["multishot"]["p99_ms"] / anchor["inside"]["p99_ms"]
             found.append({"goal": goal, "value": f"{r:.2g}x ({percepts})", "met": r <= bound})
         elif isinstance(anchor, str):  # the anchor did not finish in budget, or failed
